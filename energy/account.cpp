@@ -5,6 +5,7 @@
 
 #include "energy/draw.hpp"
 #include "energy/format.hpp"
+#include "sim/numeric_divergence.hpp"
 
 namespace mite::energy {
 
@@ -90,9 +91,9 @@ void EnergyAccount::fire_pending_callbacks() {
 }
 
 void EnergyAccount::set_draw(sim::Time now, Category category, std::string_view component, double watts) {
-  if (!std::isfinite(watts) || watts < 0.0)
-    throw std::invalid_argument(std::string(category_name(category)) + "/" + std::string(component) +
-                                ": a constant draw must be finite and >= 0 W, got " + format_double(watts));
+  const std::string who = std::string(category_name(category)) + "/" + std::string(component);
+  if (!std::isfinite(watts)) throw sim::NumericDivergence(who + ": a constant draw is not finite: " + format_double(watts) + " W");
+  if (watts < 0.0) throw std::invalid_argument(who + ": a constant draw must be >= 0 W, got " + format_double(watts));
   book_draws_until(now);
   std::pair<Category, std::string> key{category, std::string(component)};
   if (watts == 0.0) draws_.erase(key);

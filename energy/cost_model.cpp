@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "energy/format.hpp"
+#include "sim/numeric_divergence.hpp"
 
 namespace mite::energy {
 
@@ -47,9 +48,10 @@ std::vector<std::string> validate(const CostModel& model) {
 }
 
 double actuator_electrical_power_w(const CostModel& model, double mechanical_power_w) {
-  if (!std::isfinite(mechanical_power_w) || mechanical_power_w < 0.0)
-    throw std::invalid_argument("mechanical power must be finite and >= 0 W, got " +
-                                format_double(mechanical_power_w));
+  if (!std::isfinite(mechanical_power_w))
+    throw sim::NumericDivergence("mechanical power is not finite: " + format_double(mechanical_power_w) + " W");
+  if (mechanical_power_w < 0.0)
+    throw std::invalid_argument("mechanical power must be >= 0 W, got " + format_double(mechanical_power_w));
   return mechanical_power_w / model.actuator_efficiency + model.actuator_static_power_w;
 }
 

@@ -15,7 +15,7 @@ inline constexpr double kFemtojoulesPerNanojoule = 1e6;
 inline constexpr double kFemtojoulesPerWattNanosecond = 1e6;
 
 // Nearest femtojoule to `femtojoules` (halves away from zero, independent of the FP rounding
-// mode). Throws std::overflow_error for NaN, infinities and values outside int64 (+-9223 J).
+// mode). Throws sim::NumericDivergence for NaN and infinities, std::overflow_error for values outside int64 (+-9223 J).
 Femtojoules round_to_femtojoules(double femtojoules);
 
 // Nearest femtojoule to `joules`, with the same rules.

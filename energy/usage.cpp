@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "sim/numeric_divergence.hpp"
+
 namespace mite::energy {
 
 std::string_view category_name(Category category) {
@@ -114,8 +116,8 @@ Usage radio_rx_usage(std::int64_t bits_received) {
 }
 
 Usage mechanical_work_usage(std::string component, double work_j) {
-  if (!std::isfinite(work_j) || work_j < 0.0)
-    throw std::invalid_argument(component + ": mechanical work must be finite and >= 0 J");
+  if (!std::isfinite(work_j)) throw sim::NumericDivergence(component + ": mechanical work is not finite");
+  if (work_j < 0.0) throw std::invalid_argument(component + ": mechanical work must be >= 0 J");
   return Usage{Category::actuation, std::move(component), Unit::mechanical_femtojoule,
                femtojoules_from_joules(work_j)};
 }

@@ -53,17 +53,21 @@ Quadrotor::Quadrotor(sim::World& world, const QuadrotorParams& params)
 void Quadrotor::command(const FlightCommand& command) {
   const std::string who = "quadrotor '" + params_.name + "': ";
   if (const auto* m = std::get_if<MotorCommand>(&command)) {
-    for (double t : m->thrusts_n)
-      if (!(std::isfinite(t) && t >= 0.0)) throw std::invalid_argument(who + "motor thrusts must be finite and >= 0");
+    // A non-finite command is a controller that diverged (a numeric failure of the run); a
+    // negative thrust is a caller's mistake.
+    for (double t : m->thrusts_n) {
+      if (!std::isfinite(t)) throw sim::NumericDivergence(who + "motor thrusts are not finite");
+      if (t < 0.0) throw std::invalid_argument(who + "motor thrusts must be >= 0");
+    }
   } else if (const auto* r = std::get_if<RateCommand>(&command)) {
     if (!r->body_rates_rad_s.allFinite() || !std::isfinite(r->thrust_n))
-      throw std::invalid_argument(who + "rate command is not finite");
+      throw sim::NumericDivergence(who + "rate command is not finite");
   } else if (const auto* at = std::get_if<AttitudeCommand>(&command)) {
     if (!std::isfinite(at->roll_rad + at->pitch_rad + at->yaw_rad + at->thrust_n))
-      throw std::invalid_argument(who + "attitude command is not finite");
+      throw sim::NumericDivergence(who + "attitude command is not finite");
   } else if (const auto* p = std::get_if<PositionCommand>(&command)) {
     if (!p->position_m.allFinite() || !std::isfinite(p->yaw_rad))
-      throw std::invalid_argument(who + "position command is not finite");
+      throw sim::NumericDivergence(who + "position command is not finite");
   }
   command_ = command;
 }

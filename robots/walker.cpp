@@ -183,7 +183,7 @@ void Walker::set_joint_targets(const std::vector<Eigen::Vector2d>& swing_lift_ra
     throw std::invalid_argument("walker '" + params_.name + "': expected " + std::to_string(params_.legs) +
                                 " joint target pairs, got " + std::to_string(swing_lift_rad.size()));
   for (const Eigen::Vector2d& t : swing_lift_rad)
-    if (!t.allFinite()) throw std::invalid_argument("walker '" + params_.name + "': joint target is not finite");
+    if (!t.allFinite()) throw sim::NumericDivergence("walker '" + params_.name + "': joint target is not finite");
   direct_targets_ = swing_lift_rad;
 }
 

@@ -9,9 +9,7 @@ namespace mite::scenarios {
 namespace {
 
 std::string where(const char* what, const std::string& robot, const std::string& task, sim::Time at) {
-  char time[64];
-  std::snprintf(time, sizeof time, "%.9f s", sim::to_seconds(at));
-  return std::string(what) + ": robot '" + robot + "', task '" + task + "' at t = " + time + ": ";
+  return std::string(what) + ": robot '" + robot + "', task '" + task + "' at t = " + sim::format_time(at) + ": ";
 }
 
 std::string number(double v) {

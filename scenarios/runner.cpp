@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "energy/series_csv.hpp"
 #include "energy/units.hpp"
@@ -683,12 +684,20 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
     }
   }
 
-  // A guard inside an event (a non-finite VO pose or network output) throws SimulationFailure:
-  // the run stops there, and fails like physics divergence.
+  // A guard inside an event (a non-finite VO pose or network output) throws SimulationFailure; a
+  // robot model or the energy books meeting a non-finite value throw sim::NumericDivergence, and
+  // a total beyond what int64 can hold std::overflow_error. Either way the run stops there and
+  // fails like physics divergence.
   try {
     run.scheduler.run_until(config.duration);
   } catch (const SimulationFailure& e) {
     failure = e.what();
+  } catch (const sim::PhysicsDivergence& e) {  // from a robot model's own step: names body and time
+    failure = e.what();
+  } catch (const sim::NumericDivergence& e) {
+    failure = "at t = " + sim::format_time(run.scheduler.now()) + ": " + e.what();
+  } catch (const std::overflow_error& e) {
+    failure = "at t = " + sim::format_time(run.scheduler.now()) + ": " + e.what();
   }
   if (interrupted) {
     discard_trace();

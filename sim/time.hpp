@@ -3,6 +3,7 @@
 // so event order cannot depend on rounding; seconds appear only at the edges (config, reports).
 #include <cstdint>
 #include <limits>
+#include <string>
 
 namespace mite::sim {
 
@@ -19,5 +20,8 @@ inline constexpr Time kTimeMax = std::numeric_limits<Time>::max();
 Time from_seconds(double seconds);
 
 inline constexpr double to_seconds(Time t) { return static_cast<double>(t) * 1e-9; }
+
+// "1.250000000 s": every nanosecond shown, as in failure messages that name a time.
+std::string format_time(Time t);
 
 }  // namespace mite::sim

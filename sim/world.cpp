@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
+#include <optional>
+#include <stdexcept>
 
 #include <ode/ode.h>
 
@@ -13,17 +17,27 @@ std::once_flag ode_init_once;
 // ODE's random state is process-wide: worlds stepping concurrently would race on it.
 std::mutex ode_random_mutex;
 
+// ODE reports an internal error (a failed assertion, e.g. normalising a NaN quaternion) through
+// these handlers and calls abort() if they return. Throwing instead lets World::step turn a state
+// that went non-finite inside ODE's own step into a PhysicsDivergence, like one found after it.
+class OdeInternalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] void throw_ode_error(int number, const char* format, va_list arguments) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, format, arguments);
+  throw OdeInternalError("ODE internal error " + std::to_string(number) + ": " + text);
+}
+
 void init_ode() {
   std::call_once(ode_init_once, [] {
     dInitODE2(0);
     dAllocateODEDataForThread(dAllocateMaskAll);
+    dSetErrorHandler(&throw_ode_error);
+    dSetDebugHandler(&throw_ode_error);
   });
-}
-
-std::string format_time(Time t) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9f s", to_seconds(t));
-  return buf;
 }
 
 void set_pose(dBodyID body, const Pose& pose) {
@@ -36,7 +50,7 @@ void set_pose(dBodyID body, const Pose& pose) {
 }  // namespace
 
 PhysicsDivergence::PhysicsDivergence(const std::string& body, Time at, const std::string& what)
-    : std::runtime_error("physics diverged: body '" + body + "' at t = " + format_time(at) + ": " + what),
+    : NumericDivergence("physics diverged: body '" + body + "' at t = " + format_time(at) + ": " + what),
       body_(body),
       at_(at) {}
 
@@ -166,7 +180,12 @@ void World::step() {
   {
     std::lock_guard<std::mutex> lock(ode_random_mutex);
     dRandSetSeed(ode_random_state_);
-    dWorldQuickStep(world_, to_seconds(params_.dt));
+    try {
+      dWorldQuickStep(world_, to_seconds(params_.dt));
+    } catch (const OdeInternalError& e) {
+      dJointGroupEmpty(contacts_);
+      throw PhysicsDivergence(first_non_finite_body().value_or("(unknown)"), time_ + params_.dt, e.what());
+    }
     ode_random_state_ = dRandGetSeed();
   }
   dJointGroupEmpty(contacts_);
@@ -174,11 +193,28 @@ void World::step() {
   check_divergence();
 }
 
+std::optional<std::string> World::first_non_finite_body() const {
+  for (const Body& b : bodies_) {
+    const dReal* values[] = {dBodyGetPosition(b.body), dBodyGetLinearVel(b.body), dBodyGetAngularVel(b.body)};
+    for (const dReal* v : values)
+      for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(v[i])) return b.name;
+    const dReal* q = dBodyGetQuaternion(b.body);
+    for (int i = 0; i < 4; ++i)
+      if (!std::isfinite(q[i])) return b.name;
+  }
+  return std::nullopt;
+}
+
 void World::check_divergence() const {
   for (const Body& b : bodies_) {
     const dReal* p = dBodyGetPosition(b.body);
     const dReal* v = dBodyGetLinearVel(b.body);
     const dReal* w = dBodyGetAngularVel(b.body);
+    const dReal* q = dBodyGetQuaternion(b.body);
+    // The orientation first: a NaN quaternion leaves the position finite for a step or more.
+    for (int i = 0; i < 4; ++i)
+      if (!std::isfinite(q[i])) throw PhysicsDivergence(b.name, time_, "orientation is not finite");
     for (int i = 0; i < 3; ++i)
       if (!std::isfinite(p[i]) || !std::isfinite(v[i]) || !std::isfinite(w[i]))
         throw PhysicsDivergence(b.name, time_, "state is not finite");

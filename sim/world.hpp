@@ -5,6 +5,7 @@
 // which dWorldQuickStep draws from, is saved and restored around every step of this world.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/numeric_divergence.hpp"
 #include "sim/state_hash.hpp"
 #include "sim/time.hpp"
 
@@ -78,8 +80,9 @@ struct BodyState {
   Eigen::Vector3d angular_velocity;
 };
 
-// Thrown when a body's state is not finite or moves faster than WorldParams::max_speed_m_s.
-class PhysicsDivergence : public std::runtime_error {
+// Thrown when a body's state (position, orientation, velocities) is not finite or the body moves
+// faster than WorldParams::max_speed_m_s.
+class PhysicsDivergence : public NumericDivergence {
  public:
   PhysicsDivergence(const std::string& body, Time at, const std::string& what);
   const std::string& body() const { return body_; }
@@ -133,6 +136,7 @@ class World {
   dxGeom* make_geom(const Shape& shape);
   void register_geom(dxGeom* geom, const Surface& surface);
   void collide();
+  std::optional<std::string> first_non_finite_body() const;
   void check_divergence() const;
 
   WorldParams params_;

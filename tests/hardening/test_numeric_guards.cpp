@@ -115,4 +115,23 @@ TEST(NumericGuards, ANaNWeightStopsTheRunWithExitCodeThreeAndWritesNothing) {
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
+TEST(NumericGuards, AnEnergyTotalBeyondInt64StopsTheRunWithExitCodeThree) {
+  // 1e5 W for 1 s is 1e5 J, beyond the +-9223 J that int64 femtojoules hold: the books cannot go
+  // on, so the run fails (exit 3) instead of ending with a wrapped or saturated total.
+  const std::string dir = mite::testing::make_temp_dir("energy_overflow");
+  const std::string scenario = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/slide.json";
+  const auto r = mite::testing::run_process(
+      {MITE_BINARY, "run", scenario, "--out", dir + "/out", "--set", "/robots/0/prices/idle_power_w=1e5"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("mite: simulation failed: at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("does not fit in int64 femtojoules"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  // A draw too large for a double is not finite, and fails the same way.
+  const auto inf = mite::testing::run_process(
+      {MITE_BINARY, "run", scenario, "--out", dir + "/inf", "--set", "/robots/0/prices/idle_power_w=1e300"});
+  EXPECT_EQ(inf.exit_code, 3) << inf.err;
+  EXPECT_NE(inf.err.find("is not finite"), std::string::npos) << inf.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/inf"));
+}
+
 }  // namespace

@@ -178,6 +178,11 @@ TEST(Quadrotor, ValidationNamesTheField) {
   EXPECT_THROW(Quadrotor(world, p), std::invalid_argument);
   Quadrotor quad(world, QuadrotorParams{});
   EXPECT_THROW(quad.command(MotorCommand{{0.1, -0.1, 0.1, 0.1}}), std::invalid_argument);
+  // A non-finite command is a diverged controller, which a run reports as a simulation failure.
+  const double nan = std::nan("");
+  EXPECT_THROW(quad.command(MotorCommand{{0.1, nan, 0.1, 0.1}}), sim::NumericDivergence);
+  EXPECT_THROW(quad.command(RateCommand{{0.0, nan, 0.0}, 0.1}), sim::NumericDivergence);
+  EXPECT_THROW(quad.command(PositionCommand{{0.0, 0.0, nan}, 0.0}), sim::NumericDivergence);
 }
 
 }  // namespace

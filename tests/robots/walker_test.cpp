@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -154,6 +155,17 @@ TEST(Walker, JointSignConventions) {
   EXPECT_NEAR(legs[0].swing.angle_rad, 0.3, 0.01);
   EXPECT_NEAR(legs[1].lift.angle_rad, 0.3, 0.01);
   EXPECT_NEAR(legs[2].swing.angle_rad, 0.0, 0.01);
+}
+
+TEST(Walker, NonFiniteJointTargetIsANumericDivergence) {
+  // A controller that produced NaN has diverged: the run stops with a simulation failure (exit 3),
+  // not as if the caller had passed bad arguments.
+  sim::World world(free_space());
+  Walker walker(world, WalkerParams{});
+  std::vector<Eigen::Vector2d> targets(4, Eigen::Vector2d::Zero());
+  targets[2].y() = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(walker.set_joint_targets(targets), sim::NumericDivergence);
+  EXPECT_THROW(walker.set_joint_targets(std::vector<Eigen::Vector2d>(3, Eigen::Vector2d::Zero())), std::invalid_argument);
 }
 
 TEST(Walker, MotorTorqueMatchesAnAppliedLoad) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 
 #include "sim/world.hpp"
 
@@ -108,6 +109,27 @@ TEST(World, NonFiniteStateIsDivergence) {
   const auto i = w.add_body(sphere(1.0));
   w.add_force(i, {std::nan(""), 0, 0});
   EXPECT_THROW(w.step(), PhysicsDivergence);
+}
+
+TEST(World, NonFiniteTorqueIsDivergenceNotAnAbort) {
+  // ODE normalises the integrated quaternion inside its step and aborts the process on a NaN one;
+  // the world turns that into a PhysicsDivergence naming the body.
+  WorldParams p;
+  p.ground = false;
+  World w(p);
+  const auto i = w.add_body(sphere(1.0));
+  w.step();
+  w.add_torque(i, {0, std::nan(""), 0});
+  try {
+    w.step();
+    FAIL() << "expected divergence";
+  } catch (const PhysicsDivergence& e) {
+    EXPECT_EQ(e.body(), "ball");
+    EXPECT_EQ(e.at(), 2 * kMillisecond);
+    EXPECT_NE(std::string(e.what()).find("physics diverged: body 'ball'"), std::string::npos) << e.what();
+  }
+  // Every divergence is a numeric divergence: runners stop on the base type (exit 3).
+  static_assert(std::is_base_of_v<NumericDivergence, PhysicsDivergence>);
 }
 
 namespace {
