@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <opencv2/core.hpp>
@@ -176,4 +178,62 @@ TEST(NavigationRun, WrongSizeMaskAndBadKittiSwitchAreRefusedAndNothingIsWritten)
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("/outputs/kitti: expected true or false, got \"yes\""), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out_dir));
+}
+
+// The paper's three sequences (easy / medium / hard) as three rendered paths in one world:
+// scenarios/experiments/trajectories/nav_easy.json and nav_hard.json beside the medium
+// scenarios/examples/visual_odometry.json (docs/RESULTS.md, Navigation). They must validate,
+// differ from the medium one only in the rig's path (and the SLIPD mask their sweeps may
+// select), be ordered by how much they turn, and run to a 2 m path with a pose every frame.
+TEST(NavigationRun, TheThreeTrajectoriesDifferOnlyInTheirPathAndAreOrderedByTurning) {
+  const std::string dir = std::string(MITE_SOURCE_DIR) + "/scenarios/experiments/trajectories";
+  const json medium = json::parse(mite::testing::read_text_file(kExample));
+  // The largest heading change between consecutive waypoints, per second of path (deg/s).
+  const auto max_turn_rate = [](const json& scenario) {
+    const json& w = scenario["robots"][0]["waypoints"];
+    double rate = 0.0;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const double dt = w[i]["t_s"].get<double>() - w[i - 1]["t_s"].get<double>();
+      rate = std::max(rate, std::abs(w[i]["yaw_deg"].get<double>() - w[i - 1]["yaw_deg"].get<double>()) / dt);
+    }
+    return rate;
+  };
+  std::map<std::string, double> rates{{"medium", max_turn_rate(medium)}};
+  for (const std::string name : {"easy", "hard"}) {
+    const std::string path = dir + "/nav_" + name + ".json";
+    SCOPED_TRACE(path);
+    ASSERT_NO_THROW(load_scenario_file(path));
+    json doc = json::parse(mite::testing::read_text_file(path));
+    rates[name] = max_turn_rate(doc);
+    EXPECT_NE(doc["robots"][0]["waypoints"], medium["robots"][0]["waypoints"]);
+    EXPECT_EQ(doc["robots"][0]["tasks"][0]["slipd_mask"], "../../../models/slipd-visual-odometry/mask.txt");
+    doc["name"] = medium["name"];
+    doc["robots"][0]["waypoints"] = medium["robots"][0]["waypoints"];
+    doc["robots"][0]["tasks"][0].erase("slipd_mask");
+    EXPECT_EQ(doc, medium) << "only the name, the path and the mask may differ from " << kExample;
+
+    // The mask loads (the sweeps select "slipd" on this scenario) and the run covers the path.
+    const auto r = mite::testing::run_process({MITE_BINARY, "validate", path, "--set", "/robots/0/tasks/0/detector=\"slipd\""});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    RunOptions run;
+    run.out_dir = mite::testing::make_temp_dir("vo-" + name) + "/out";
+    const json report = run_scenario(load_scenario_file(path), run).report;
+    const json& nav = report["robots"][0]["navigation"][0];
+    EXPECT_NEAR(nav["path_length_m"].get<double>(), 2.0, 0.05);
+    EXPECT_EQ(nav["frames"], 121);
+    EXPECT_GT(nav["pose_updates"].get<int>(), 108);
+  }
+  // Easy is mostly straight, medium turns gently (10 deg over 2 s), hard turns 90 deg in 0.5 s.
+  EXPECT_LT(rates["easy"], 2.0);
+  EXPECT_LT(rates["easy"], rates["medium"]);
+  EXPECT_GT(rates["hard"], 20 * rates["medium"]);
+  // Each trajectory has its static- and dynamic-noise sweeps (validated with every other
+  // experiment sweep file in tests/sweep/test_sweep_commands.cpp).
+  for (const std::string name : {"easy", "hard"}) {
+    for (const std::string kind : {"static", "dynamic"}) {
+      const std::string sweep = std::string(MITE_SOURCE_DIR) + "/scenarios/experiments/nav_" + name + "_" + kind + "_noise.json";
+      ASSERT_TRUE(std::filesystem::exists(sweep)) << sweep;
+      EXPECT_EQ(json::parse(mite::testing::read_text_file(sweep))["scenario"], "trajectories/nav_" + name + ".json") << sweep;
+    }
+  }
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -31,11 +32,13 @@ TEST(ExperimentSweeps, EveryExperimentSweepFileIsValid) {
   const std::vector<scenarios::SweepableCommand> commands = {scenarios::run_command_for_sweeps(),
                                                              scenarios::learn_command_for_sweeps()};
   std::size_t sweeps = 0;
+  std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(std::string(MITE_SOURCE_DIR) + "/scenarios/experiments")) {
     if (entry.path().extension() != ".json") continue;
     const json doc = json::parse(read_text_file(entry.path().string()));
     if (!doc.contains("axes")) continue;  // a scenario, learn scenario or study of its own
     ++sweeps;
+    names.insert(entry.path().stem().string());
     try {
       const auto spec = scenarios::read_sweep_file(entry.path().string(), commands);
       EXPECT_FALSE(spec.metrics.empty()) << entry.path();
@@ -44,6 +47,12 @@ TEST(ExperimentSweeps, EveryExperimentSweepFileIsValid) {
     }
   }
   EXPECT_GE(sweeps, 3u) << "classification, energy and locomotion at least";
+  // Navigation (docs/RESULTS.md): the medium trajectory's sweeps and the easy and hard ones'.
+  for (const char* name : {"nav_static_noise", "nav_static_noise_redetect", "nav_dynamic_noise", "nav_detectors", "nav_dt_range",
+                           "nav_slipd_static_noise", "nav_easy_static_noise", "nav_easy_dynamic_noise", "nav_hard_static_noise",
+                           "nav_hard_dynamic_noise"}) {
+    EXPECT_TRUE(names.contains(name)) << name << ".json: not among the experiment sweep files validated here";
+  }
 }
 
 TEST(LearnSweep, RunsMiteLearnAndCollectsItsReport) {
