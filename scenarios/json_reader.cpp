@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <regex>
 
 namespace mite::scenarios {
 namespace {
@@ -30,8 +29,17 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 // Array indices become `*` so that /robots/0/mass_kg and /robots/1/mass_kg are one key.
 std::string pattern_of(const std::string& path) {
-  static const std::regex index("/[0-9]+(?=/|$)");
-  return std::regex_replace(path, index, "/*");
+  std::string pattern;
+  pattern.reserve(path.size());
+  for (std::size_t i = 0; i < path.size();) {
+    // A token runs from one '/' to the next; one made only of digits is an array index.
+    const std::size_t end = std::min(path.find('/', i + 1), path.size());
+    const bool is_index = path[i] == '/' && end > i + 1 &&
+                          path.find_first_not_of("0123456789", i + 1) >= end;
+    pattern += is_index ? std::string("/*") : path.substr(i, end - i);
+    i = end;
+  }
+  return pattern;
 }
 
 }  // namespace
