@@ -7,6 +7,8 @@
 #include <fstream>
 #include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -143,8 +145,15 @@ TEST_F(SweepRuns, ResumeCutsATornLastLine) { interrupt_and_resume(*reference_dir
 #ifdef MITE_MPIEXEC
 TEST_F(SweepRuns, TwoMpiRanksGiveTheSameOutputsAsALocalSweep) {
   const std::string out = make_temp_dir("sweep_mpi") + "/out";
-  const auto r = run_process({MITE_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-n", "2", MITE_BINARY, "sweep",
-                              sweep_data("lossy_sweep.json"), "--out", out, "-j", "1", "--quiet"});
+  std::vector<std::string> command{MITE_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-n", "2"};
+#if defined(__SANITIZE_ADDRESS__)
+  // OpenMPI is built without frame pointers: LeakSanitizer's fast unwinder stops at its first
+  // frame, and what OpenMPI keeps until exit cannot be matched to the OpenMPI suppressions of
+  // tests/sanitizers/lsan.supp. The slow unwinder sees the whole stack.
+  command.insert(command.end(), {"-x", "ASAN_OPTIONS=fast_unwind_on_malloc=0"});
+#endif
+  command.insert(command.end(), {MITE_BINARY, "sweep", sweep_data("lossy_sweep.json"), "--out", out, "-j", "1", "--quiet"});
+  const auto r = run_process(command);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("2 MPI ranks"), std::string::npos) << r.out;
   EXPECT_EQ(sorted_lines(out + "/results.jsonl"), sorted_lines(reference("results.jsonl")));
