@@ -23,10 +23,10 @@ demo: build
 test: build
 	ctest --preset $(PRESET) -j $(JOBS)
 
-# The sanitizer subset CI runs (docs/RELIABILITY.md, "Sanitizers"): mite, the hardening tests
-# and the fuzz targets built with ASan + UBSan; the tests labelled asan-ci (hostile input, long
-# runs, interruption through the whole binary) and fuzz (every parser on its seed corpus and
-# past crashes) run under them. The whole suite: `ctest --preset asan` after a full build.
+# The sanitizer subset (docs/RELIABILITY.md, "Sanitizers"): mite, the hardening tests and the
+# fuzz targets built with ASan + UBSan; the tests labelled asan-ci (hostile input, long runs,
+# interruption through the whole binary) and fuzz (every parser on its seed corpus and past
+# crashes) run under them. The whole suite: `ctest --preset asan` after a full build.
 test-asan: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS) --target mite test_hardening mite_fuzz_targets

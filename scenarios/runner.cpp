@@ -156,7 +156,7 @@ void reschedule_depletion(RunState& run, RobotRun& robot) {
   const auto at = robot.account->depletion_time();
   if (!at) return;
   const sim::Time when = std::max(*at, run.scheduler.now());
-  robot.depletion_event = run.scheduler.schedule_at(when, [&run, &robot, when] { robot.account->advance(when); }, kPriorityPhysics);
+  robot.depletion_event = run.scheduler.schedule_at(when, [&robot, when] { robot.account->advance(when); }, kPriorityPhysics);
 }
 
 void on_depleted(RunState& run, RobotRun& robot, sim::Time at) {

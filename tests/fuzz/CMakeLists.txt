@@ -9,9 +9,10 @@
 # the same targets are linked with libFuzzer instead, for real fuzzing; ctest then replays the
 # corpus with -runs=0.
 #
-# MITE_FUZZ_SHORT=ON (default build): a ctest `fuzz_short` runs short_fuzz.sh, which makes a
-# separate clang + libFuzzer configure under this build tree and fuzzes every target for a few
-# seconds. Off by default: it costs a clang build of the libraries (see docs/RELIABILITY.md).
+# MITE_FUZZ_SHORT=ON (the release preset: `make test` and CI): a ctest `fuzz_short` runs
+# short_fuzz.sh, which makes a separate clang + libFuzzer configure under this build tree and
+# fuzzes every target for a few seconds. It costs a clang build of the libraries the first time
+# (about 7 CPU-minutes; see docs/RELIABILITY.md), so the option itself defaults to OFF.
 option(MITE_FUZZ_LIBFUZZER "Link the fuzz targets with libFuzzer (clang) instead of the replay driver" OFF)
 option(MITE_FUZZ_SHORT "Register the short libFuzzer pass (a separate clang build) as a ctest" OFF)
 set(MITE_FUZZ_SHORT_SECONDS 8 CACHE STRING "Seconds of fuzzing per target in the short pass")

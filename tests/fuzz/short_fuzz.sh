@@ -31,7 +31,9 @@ fi
 
 started=$(date +%s)
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  # -O1 -g1 as in the asan preset: about half the compile time of -O2 -g, and symbolised reports.
   cmake -S "$source_dir" -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
     -DMITE_FUZZ_LIBFUZZER=ON -DMITE_BUILD_BENCH=OFF -DMITE_SKIP_DIRS=locomote >"$build_dir.configure.log" 2>&1 ||
     { cat "$build_dir.configure.log"; exit 1; }
