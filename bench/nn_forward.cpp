@@ -4,6 +4,7 @@
 
 #include "autonomy/classify/models.hpp"
 #include "autonomy/nn/gemm.hpp"
+#include "autonomy/nn/memory.hpp"
 #include "autonomy/nn/parallel.hpp"
 #include "autonomy/nn/quantize.hpp"
 
@@ -64,6 +65,7 @@ void BM_MicroBotNetTrainStep(benchmark::State& state) {
   auto model = mite::classify::build_initialised_model(spec, 1);
   const std::int64_t batch = state.range(0);
   mite::nn::set_thread_count(static_cast<int>(state.range(1)));
+  mite::nn::retain_freed_memory();  // as train_classifier does
   const Tensor x = test_input(mite::classify::input_shape(spec, batch));
   const Tensor grad(mite::nn::Shape{batch, 10}, 0.01f);
   for (auto _ : state) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "autonomy/nn/loss.hpp"
+#include "autonomy/nn/memory.hpp"
 
 namespace mite::classify {
 namespace {
@@ -93,6 +94,7 @@ EvalReport evaluate(nn::Layer& model, const ImageDataset& data, const Preprocess
 
 std::vector<EpochReport> train_classifier(nn::Layer& model, const ImageDataset& train, const ImageDataset* test,
                                           const TrainConfig& config, const TrainProgress& progress) {
+  nn::retain_freed_memory();
   if (config.epochs <= 0 || config.batch_size < 2) {
     throw std::invalid_argument("training needs at least one epoch and a batch of at least 2");
   }

@@ -5,6 +5,8 @@ add_library(mite_nn
   tensor.cpp
   gemm.cpp
   conv.cpp
+  pointwise.cpp
+  depthwise.cpp
   activation.cpp
   batchnorm.cpp
   pool.cpp
@@ -16,6 +18,7 @@ add_library(mite_nn
   optim.cpp
   quantize.cpp
   parallel.cpp
+  memory.cpp
 )
 target_include_directories(mite_nn PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mite_nn PUBLIC Eigen3::Eigen mite_sim Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

@@ -1,6 +1,8 @@
 #include "autonomy/nn/activation.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <stdexcept>
 
 #include "autonomy/nn/parallel.hpp"
@@ -10,7 +12,16 @@ namespace {
 
 inline float relu6(float x) { return std::min(std::max(x, 0.0f), 6.0f); }
 
-constexpr std::int64_t kBlock = 16384;  // elements per parallel work item
+// c ? a : b without a branch: GCC will not if-convert float conditionals while floating-point
+// traps are honoured, so the gradient loops would stay scalar; integer masks vectorise.
+inline float pick(bool c, float a, float b) {
+  const std::uint32_t mask = 0u - static_cast<std::uint32_t>(c);
+  return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & mask) | (std::bit_cast<std::uint32_t>(b) & ~mask));
+}
+
+// Elements per parallel work item: small enough that the 2x2 maps of a batch split over two
+// threads evenly (element-wise work: any split gives the same values).
+constexpr std::int64_t kBlock = 4096;
 
 // Runs body(first, last) over [0, n) in fixed blocks (element-wise work: any split is exact).
 template <typename Body>
@@ -60,20 +71,21 @@ void activation_backward(Activation kind, const Tensor& input, const Tensor& gra
   float* d = grad_input.data();
   for_blocks(input.numel(), [&](std::int64_t first, std::int64_t last) {
     switch (kind) {
+      // The same values as the per-element conditionals, selected without branches (pick).
       case Activation::relu:
-        for (std::int64_t i = first; i < last; ++i) d[i] = x[i] > 0.0f ? g[i] : 0.0f;
+        for (std::int64_t i = first; i < last; ++i) d[i] = pick(x[i] > 0.0f, g[i], 0.0f);
         return;
       case Activation::relu6:
-        for (std::int64_t i = first; i < last; ++i) d[i] = (x[i] > 0.0f && x[i] < 6.0f) ? g[i] : 0.0f;
+        for (std::int64_t i = first; i < last; ++i) d[i] = pick((x[i] > 0.0f) & (x[i] < 6.0f), g[i], 0.0f);
         return;
       case Activation::hswish:
         for (std::int64_t i = first; i < last; ++i) {
-          const float slope = x[i] <= -3.0f ? 0.0f : (x[i] >= 3.0f ? 1.0f : (2.0f * x[i] + 3.0f) / 6.0f);
-          d[i] = g[i] * slope;
+          const float v = x[i], ramp = (2.0f * v + 3.0f) / 6.0f;
+          d[i] = g[i] * pick(v <= -3.0f, 0.0f, pick(v >= 3.0f, 1.0f, ramp));
         }
         return;
       case Activation::hsigmoid:
-        for (std::int64_t i = first; i < last; ++i) d[i] = (x[i] > -3.0f && x[i] < 3.0f) ? g[i] / 6.0f : 0.0f;
+        for (std::int64_t i = first; i < last; ++i) d[i] = pick((x[i] > -3.0f) & (x[i] < 3.0f), g[i] / 6.0f, 0.0f);
         return;
     }
   });

@@ -2,8 +2,11 @@
 
 #include <cmath>
 
-#include "autonomy/nn/parallel.hpp"
+#include <algorithm>
 #include <stdexcept>
+
+#include "autonomy/nn/parallel.hpp"
+#include "autonomy/nn/scratch.hpp"
 
 namespace mite::nn {
 namespace {
@@ -31,6 +34,16 @@ struct LaneSum {
   }
 };
 
+// Channel c's values of every image, copied into one run (`out`, batch * plane values), so the
+// training statistics are lane sums over a single run however small the maps are (a 2x2 map
+// alone is shorter than the lanes).
+void gather_channel(const float* data, const Layout& l, std::int64_t c, float* out) {
+  for (std::int64_t b = 0; b < l.batch; ++b) {
+    const float* x = data + (b * l.channels + c) * l.plane;
+    std::copy(x, x + l.plane, out + b * l.plane);
+  }
+}
+
 Layout layout_of(const Tensor& input, const Tensor& gamma) {
   if (input.rank() < 2 || input.dim(1) != gamma.numel()) {
     throw std::invalid_argument("batchnorm over " + std::to_string(gamma.numel()) + " channels given " +
@@ -54,16 +67,13 @@ void batchnorm_forward_train(const Tensor& input, const Tensor& gamma, const Ten
   // Channels are independent and each is reduced in index order by one thread.
   parallel_for(l.channels, [&](std::int64_t c) {
     // Statistics in double, in a fixed order: exact enough and the same on every run.
+    thread_local ScratchBuffer run_buffer;
+    float* run = run_buffer.get(count);
+    gather_channel(input.data(), l, c, run);
     LaneSum sums, square_sums;
-    for (std::int64_t b = 0; b < l.batch; ++b) {
-      const float* x = input.data() + (b * l.channels + c) * l.plane;
-      sums.add(l.plane, [x](std::int64_t i) { return static_cast<double>(x[i]); });
-    }
+    sums.add(count, [run](std::int64_t i) { return static_cast<double>(run[i]); });
     const double mean = sums.total() / static_cast<double>(count);
-    for (std::int64_t b = 0; b < l.batch; ++b) {
-      const float* x = input.data() + (b * l.channels + c) * l.plane;
-      square_sums.add(l.plane, [x, mean](std::int64_t i) { return (x[i] - mean) * (x[i] - mean); });
-    }
+    square_sums.add(count, [run, mean](std::int64_t i) { return (run[i] - mean) * (run[i] - mean); });
     const double squares = square_sums.total();
     const double var = squares / static_cast<double>(count);
     const float inv_std = static_cast<float>(1.0 / std::sqrt(var + params.eps));
@@ -124,15 +134,16 @@ void batchnorm_backward_train(const Tensor& grad_output, const Tensor& gamma, co
   }
   if (grad_input.shape() != grad_output.shape()) grad_input = Tensor(grad_output.shape());
   const double count = static_cast<double>(l.batch * l.plane);
+  const std::int64_t n = l.batch * l.plane;
   parallel_for(l.channels, [&](std::int64_t c) {
+    thread_local ScratchBuffer g_buffer, xh_buffer;
+    float* g_run = g_buffer.get(n);
+    float* xh_run = xh_buffer.get(n);
+    gather_channel(grad_output.data(), l, c, g_run);
+    gather_channel(cache.normalised.data(), l, c, xh_run);
     LaneSum g_sums, gx_sums;
-    for (std::int64_t b = 0; b < l.batch; ++b) {
-      const std::int64_t offset = (b * l.channels + c) * l.plane;
-      const float* g = grad_output.data() + offset;
-      const float* xh = cache.normalised.data() + offset;
-      g_sums.add(l.plane, [g](std::int64_t i) { return static_cast<double>(g[i]); });
-      gx_sums.add(l.plane, [g, xh](std::int64_t i) { return static_cast<double>(g[i]) * xh[i]; });
-    }
+    g_sums.add(n, [g_run](std::int64_t i) { return static_cast<double>(g_run[i]); });
+    gx_sums.add(n, [g_run, xh_run](std::int64_t i) { return static_cast<double>(g_run[i]) * xh_run[i]; });
     const double sum_g = g_sums.total(), sum_gx = gx_sums.total();
     grad_gamma[c] += static_cast<float>(sum_gx);
     grad_beta[c] += static_cast<float>(sum_g);

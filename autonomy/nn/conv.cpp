@@ -5,8 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "autonomy/nn/depthwise.hpp"
 #include "autonomy/nn/gemm.hpp"
 #include "autonomy/nn/parallel.hpp"
+#include "autonomy/nn/pointwise.hpp"
 
 namespace mite::nn {
 namespace {
@@ -71,82 +73,16 @@ constexpr std::int64_t kBackwardChunk = 8;
 
 bool is_pointwise(const Conv2dParams& p) { return p.kernel == 1 && p.stride == 1 && p.padding == 0; }
 
-// One output plane of a depthwise convolution from a zero-padded input plane of width
-// `padded_w`. Each output sums its taps in (ky, kx) order. K > 0 fixes the kernel size at compile
-// time so the tap loops unroll (it matters for the 2x2 and 4x4 maps of the small networks);
-// K == 0 takes it from `k`.
-template <int K>
-void depthwise_plane(const float* padded, std::int64_t padded_w, const float* weight, std::int64_t k,
-                     std::int64_t ho, std::int64_t wo, std::int64_t stride, float* out) {
-  const std::int64_t taps = K > 0 ? K : k;
-  for (std::int64_t oy = 0; oy < ho; ++oy) {
-    for (std::int64_t ox = 0; ox < wo; ++ox) {
-      const float* base = padded + oy * stride * padded_w + ox * stride;
-      float sum = 0.0f;
-      for (std::int64_t ky = 0; ky < taps; ++ky)
-        for (std::int64_t kx = 0; kx < taps; ++kx) sum += weight[ky * taps + kx] * base[ky * padded_w + kx];
-      out[oy * wo + ox] = sum;
+// bias[c] added to every output of channel c.
+void add_bias(const Tensor& bias, Tensor& output) {
+  const std::int64_t n = output.dim(0), channels = output.dim(1), plane = output.dim(2) * output.dim(3);
+  parallel_for(n, [&](std::int64_t b) {
+    for (std::int64_t c = 0; c < channels; ++c) {
+      const float value = bias[c];
+      float* values = output.data() + (b * channels + c) * plane;
+      for (std::int64_t i = 0; i < plane; ++i) values[i] += value;
     }
-  }
-}
-
-void depthwise_forward(const float* in, const float* weight, std::int64_t h, std::int64_t w, std::int64_t ho,
-                       std::int64_t wo, const Conv2dParams& p, float* padded, float* out) {
-  const std::int64_t pw = w + 2 * p.padding, ph = h + 2 * p.padding;
-  std::fill(padded, padded + ph * pw, 0.0f);
-  for (std::int64_t y = 0; y < h; ++y) std::copy(in + y * w, in + (y + 1) * w, padded + (y + p.padding) * pw + p.padding);
-  switch (p.kernel) {
-    case 3: depthwise_plane<3>(padded, pw, weight, 3, ho, wo, p.stride, out); break;
-    case 5: depthwise_plane<5>(padded, pw, weight, 5, ho, wo, p.stride, out); break;
-    case 7: depthwise_plane<7>(padded, pw, weight, 7, ho, wo, p.stride, out); break;
-    default: depthwise_plane<0>(padded, pw, weight, p.kernel, ho, wo, p.stride, out); break;
-  }
-}
-
-// Backward of depthwise_plane: the tap gradients sum over outputs in (oy, ox) order; the input
-// gradient is scattered into a zero-padded plane and cropped afterwards.
-template <int K>
-void depthwise_plane_backward(const float* padded, std::int64_t padded_w, const float* weight, const float* grad_out,
-                              std::int64_t k, std::int64_t ho, std::int64_t wo, std::int64_t stride,
-                              float* grad_padded, float* tap_grad) {
-  const std::int64_t taps = K > 0 ? K : k;
-  for (std::int64_t oy = 0; oy < ho; ++oy) {
-    for (std::int64_t ox = 0; ox < wo; ++ox) {
-      const std::int64_t offset = oy * stride * padded_w + ox * stride;
-      const float g = grad_out[oy * wo + ox];
-      for (std::int64_t ky = 0; ky < taps; ++ky)
-        for (std::int64_t kx = 0; kx < taps; ++kx) {
-          tap_grad[ky * taps + kx] += g * padded[offset + ky * padded_w + kx];
-          grad_padded[offset + ky * padded_w + kx] += weight[ky * taps + kx] * g;
-        }
-    }
-  }
-}
-
-// `work` holds two padded planes and k*k tap sums.
-void depthwise_backward(const float* in, const float* weight, const float* grad_out, std::int64_t h, std::int64_t w,
-                        std::int64_t ho, std::int64_t wo, const Conv2dParams& p, float* grad_in, float* grad_weight,
-                        float* work) {
-  const std::int64_t pw = w + 2 * p.padding, ph = h + 2 * p.padding, taps = p.kernel * p.kernel;
-  float* padded = work;
-  float* grad_padded = work + ph * pw;
-  float* tap_grad = grad_padded + ph * pw;
-  std::fill(work, work + 2 * ph * pw + taps, 0.0f);
-  for (std::int64_t y = 0; y < h; ++y) std::copy(in + y * w, in + (y + 1) * w, padded + (y + p.padding) * pw + p.padding);
-  switch (p.kernel) {
-    case 3: depthwise_plane_backward<3>(padded, pw, weight, grad_out, 3, ho, wo, p.stride, grad_padded, tap_grad); break;
-    case 5: depthwise_plane_backward<5>(padded, pw, weight, grad_out, 5, ho, wo, p.stride, grad_padded, tap_grad); break;
-    default:
-      depthwise_plane_backward<0>(padded, pw, weight, grad_out, p.kernel, ho, wo, p.stride, grad_padded, tap_grad);
-      break;
-  }
-  for (std::int64_t t = 0; t < taps; ++t) grad_weight[t] += tap_grad[t];
-  if (grad_in) {
-    for (std::int64_t y = 0; y < h; ++y) {
-      const float* src = grad_padded + (y + p.padding) * pw + p.padding;
-      std::copy(src, src + w, grad_in + y * w);
-    }
-  }
+  });
 }
 
 }  // namespace
@@ -180,50 +116,44 @@ Shape conv2d_weight_shape(const Conv2dParams& p) {
 bool is_depthwise(const Conv2dParams& p) { return p.groups == p.in_channels && p.groups == p.out_channels; }
 
 void conv2d_forward(const Tensor& input, const Tensor& weight, const Tensor* bias, const Conv2dParams& p,
-                    Tensor& output) {
+                    Tensor& output, bool whole_batch) {
   const Shape out_shape = conv2d_output_shape(input.shape(), p);
   if (weight.shape() != conv2d_weight_shape(p)) {
     throw std::invalid_argument("conv2d weight " + shape_string(weight.shape()) + ", expected " +
                                 shape_string(conv2d_weight_shape(p)));
+  }
+  if (whole_batch && is_pointwise(p) && p.groups == 1) {
+    pointwise_forward_batched(input, weight, bias, output);
+    return;
+  }
+  if (is_depthwise(p)) {
+    depthwise_forward(input, weight, p, output);
+    if (bias) add_bias(*bias, output);
+    return;
   }
   if (output.shape() != out_shape) output = Tensor(out_shape);
   const std::int64_t n = input.dim(0), h = input.dim(2), w = input.dim(3);
   const std::int64_t ho = out_shape[2], wo = out_shape[3];
   const std::int64_t cin_g = p.in_channels / p.groups, cout_g = p.out_channels / p.groups;
   const std::int64_t kdim = cin_g * p.kernel * p.kernel, plane_out = ho * wo;
-  const bool pointwise = is_pointwise(p), depthwise = is_depthwise(p);
-  const std::int64_t padded_plane = (h + 2 * p.padding) * (w + 2 * p.padding);
+  const bool pointwise = is_pointwise(p);
 
   // Images are independent: any split over threads gives the same output.
   parallel_for(n, [&](std::int64_t b) {
-    std::vector<float>& col =
-        scratch(static_cast<std::size_t>(depthwise ? padded_plane : (pointwise ? 1 : kdim * plane_out)));
+    std::vector<float>& col = scratch(static_cast<std::size_t>(pointwise ? 1 : kdim * plane_out));
     const float* image = input.data() + b * p.in_channels * h * w;
     float* out = output.data() + b * p.out_channels * plane_out;
-    if (depthwise) {
-      for (std::int64_t c = 0; c < p.out_channels; ++c) {
-        depthwise_forward(image + c * h * w, weight.data() + c * p.kernel * p.kernel, h, w, ho, wo, p, col.data(),
-                          out + c * plane_out);
+    for (std::int64_t g = 0; g < p.groups; ++g) {
+      const float* source = image + g * cin_g * h * w;
+      if (!pointwise) {
+        im2col(source, cin_g, h, w, ho, wo, p, col.data());
+        source = col.data();
       }
-    } else {
-      for (std::int64_t g = 0; g < p.groups; ++g) {
-        const float* source = image + g * cin_g * h * w;
-        if (!pointwise) {
-          im2col(source, cin_g, h, w, ho, wo, p, col.data());
-          source = col.data();
-        }
-        gemm(false, false, cout_g, plane_out, kdim, weight.data() + g * cout_g * kdim, source,
-             out + g * cout_g * plane_out, false);
-      }
-    }
-    if (bias) {
-      for (std::int64_t c = 0; c < p.out_channels; ++c) {
-        const float value = (*bias)[c];
-        float* plane = out + c * plane_out;
-        for (std::int64_t i = 0; i < plane_out; ++i) plane[i] += value;
-      }
+      gemm(false, false, cout_g, plane_out, kdim, weight.data() + g * cout_g * kdim, source,
+           out + g * cout_g * plane_out, false);
     }
   });
+  if (bias) add_bias(*bias, output);
 }
 
 void conv2d_backward(const Tensor& input, const Tensor& weight, const Tensor& grad_output,
@@ -233,16 +163,22 @@ void conv2d_backward(const Tensor& input, const Tensor& weight, const Tensor& gr
     throw std::invalid_argument("conv2d backward: gradient " + shape_string(grad_output.shape()) +
                                 ", expected " + shape_string(out_shape));
   }
+  if (is_pointwise(p) && p.groups == 1) {
+    pointwise_backward_batched(input, weight, grad_output, grad_input, grad_weight, grad_bias);
+    return;
+  }
+  if (is_depthwise(p)) {
+    depthwise_backward(input, weight, grad_output, p, grad_input, grad_weight, grad_bias);
+    return;
+  }
   if (grad_weight.shape() != weight.shape()) grad_weight = Tensor(weight.shape());
   if (grad_input) *grad_input = Tensor(input.shape());
   const std::int64_t n = input.dim(0), h = input.dim(2), w = input.dim(3);
   const std::int64_t ho = out_shape[2], wo = out_shape[3];
   const std::int64_t cin_g = p.in_channels / p.groups, cout_g = p.out_channels / p.groups;
   const std::int64_t kdim = cin_g * p.kernel * p.kernel, plane_out = ho * wo;
-  const bool pointwise = is_pointwise(p), depthwise = is_depthwise(p);
-  const std::int64_t padded_plane = (h + 2 * p.padding) * (w + 2 * p.padding);
-  const std::size_t col_size =
-      static_cast<std::size_t>(depthwise ? 2 * padded_plane + p.kernel * p.kernel : kdim * plane_out);
+  const bool pointwise = is_pointwise(p);
+  const std::size_t col_size = static_cast<std::size_t>(kdim * plane_out);
   if (grad_bias && grad_bias->numel() != p.out_channels) *grad_bias = Tensor({p.out_channels});
 
   // Parameter gradients are summed per chunk of images, then the chunks in order: the chunking
@@ -255,35 +191,27 @@ void conv2d_backward(const Tensor& input, const Tensor& weight, const Tensor& gr
     gw = Tensor(weight.shape());
     std::vector<float>& gb = bias_parts[static_cast<std::size_t>(chunk)];
     gb.assign(static_cast<std::size_t>(grad_bias ? p.out_channels : 0), 0.0f);
-    std::vector<float> col(pointwise || depthwise ? 1 : col_size), grad_col(col_size);
+    std::vector<float> col(pointwise ? 1 : col_size), grad_col(col_size);
     for (std::int64_t b = chunk * kBackwardChunk; b < std::min(n, (chunk + 1) * kBackwardChunk); ++b) {
       const float* image = input.data() + b * p.in_channels * h * w;
       const float* g_out = grad_output.data() + b * p.out_channels * plane_out;
       float* g_in = grad_input ? grad_input->data() + b * p.in_channels * h * w : nullptr;
-      if (depthwise) {
-        for (std::int64_t c = 0; c < p.out_channels; ++c) {
-          depthwise_backward(image + c * h * w, weight.data() + c * p.kernel * p.kernel, g_out + c * plane_out, h, w,
-                             ho, wo, p, g_in ? g_in + c * h * w : nullptr, gw.data() + c * p.kernel * p.kernel,
-                             grad_col.data());
+      for (std::int64_t g = 0; g < p.groups; ++g) {
+        const float* source = image + g * cin_g * h * w;
+        if (!pointwise) {
+          im2col(source, cin_g, h, w, ho, wo, p, col.data());
+          source = col.data();
         }
-      } else {
-        for (std::int64_t g = 0; g < p.groups; ++g) {
-          const float* source = image + g * cin_g * h * w;
-          if (!pointwise) {
-            im2col(source, cin_g, h, w, ho, wo, p, col.data());
-            source = col.data();
-          }
-          const float* g_plane = g_out + g * cout_g * plane_out;
-          gemm(false, true, cout_g, kdim, plane_out, g_plane, source, gw.data() + g * cout_g * kdim, true);
-          if (!g_in) continue;
-          float* g_source = g_in + g * cin_g * h * w;
-          if (pointwise) {
-            gemm(true, false, kdim, plane_out, cout_g, weight.data() + g * cout_g * kdim, g_plane, g_source, false);
-          } else {
-            gemm(true, false, kdim, plane_out, cout_g, weight.data() + g * cout_g * kdim, g_plane, grad_col.data(),
-                 false);
-            col2im(grad_col.data(), cin_g, h, w, ho, wo, p, g_source);
-          }
+        const float* g_plane = g_out + g * cout_g * plane_out;
+        gemm(false, true, cout_g, kdim, plane_out, g_plane, source, gw.data() + g * cout_g * kdim, true);
+        if (!g_in) continue;
+        float* g_source = g_in + g * cin_g * h * w;
+        if (pointwise) {
+          gemm(true, false, kdim, plane_out, cout_g, weight.data() + g * cout_g * kdim, g_plane, g_source, false);
+        } else {
+          gemm(true, false, kdim, plane_out, cout_g, weight.data() + g * cout_g * kdim, g_plane, grad_col.data(),
+               false);
+          col2im(grad_col.data(), cin_g, h, w, ho, wo, p, g_source);
         }
       }
       for (std::size_t c = 0; c < gb.size(); ++c) {

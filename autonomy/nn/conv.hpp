@@ -1,6 +1,7 @@
 #pragma once
-// 2-D convolution over NCHW float tensors: im2col + GEMM in general, a direct loop for
-// depthwise (groups == channels) convolutions, and the matching backward passes.
+// 2-D convolution over NCHW float tensors: im2col + GEMM in general, depthwise (groups ==
+// channels) convolutions channels-last (depthwise.hpp), training-batch 1x1 convolutions as
+// products over pieces of the batch (pointwise.hpp), and the matching backward passes.
 #include <cstdint>
 
 #include "autonomy/nn/tensor.hpp"
@@ -25,8 +26,11 @@ Shape conv2d_weight_shape(const Conv2dParams& params);
 bool is_depthwise(const Conv2dParams& params);
 
 // output = conv(input, weight) (+ bias[c] when bias is non-null). `output` is resized.
+// `whole_batch` (training) lets 1x1 convolutions run as products over pieces of the batch
+// (pointwise.hpp): faster, but summed in a different blocking, so inference leaves it off and
+// keeps the per-image products its results were recorded with.
 void conv2d_forward(const Tensor& input, const Tensor& weight, const Tensor* bias,
-                    const Conv2dParams& params, Tensor& output);
+                    const Conv2dParams& params, Tensor& output, bool whole_batch = false);
 
 // Adds d(loss)/d(weight) into grad_weight and d(loss)/d(bias) into grad_bias (when non-null);
 // writes d(loss)/d(input) into grad_input (when non-null; resized).

@@ -60,7 +60,7 @@ Shape Conv2d::output_shape(const Shape& input) const { return conv2d_output_shap
 
 Tensor Conv2d::forward(Tensor input, Mode mode) {
   Tensor output;
-  conv2d_forward(input, weight, has_bias_ ? &bias : nullptr, params_, output);
+  conv2d_forward(input, weight, has_bias_ ? &bias : nullptr, params_, output, mode == Mode::train);
   if (mode != Mode::inference) {
     input_ = std::move(input);
   } else {

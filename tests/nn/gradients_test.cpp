@@ -162,6 +162,23 @@ TEST(ConcatGradient, BranchesSplitTheGradient) {
   check_gradients(concat, input_of({2, 2, 3, 3}, 25));
 }
 
+// Training mode: 1x1 convolutions run as products over pieces of the batch (16 images of 2x2
+// per piece, so 20 images make a full piece and a partial one) and depthwise gradients are summed
+// in chunks of 8 images; the gradients must still be the derivatives.
+TEST(ConvGradient, TrainingBatchPiecesAndChunks) {
+  const ConvCase cases[] = {{{3, 4, 1, 1, 0, 1}, true, {20, 3, 2, 2}},    // pointwise, two pieces
+                            {{3, 2, 1, 1, 0, 1}, false, {3, 3, 1, 1}},    // pointwise on 1x1 maps
+                            {{3, 3, 5, 1, 2, 3}, true, {10, 3, 2, 2}},    // depthwise, mostly padding
+                            {{2, 2, 3, 2, 1, 2}, false, {9, 2, 5, 4}}};  // depthwise, stride 2
+  for (const ConvCase& c : cases) {
+    Conv2d conv(c.params, c.bias);
+    randomise_parameters(conv, 5);
+    GradientCheckOptions o;
+    o.mode = Mode::train;
+    check_gradients(conv, input_of(c.input, 6), o);
+  }
+}
+
 TEST(NetworkGradient, InvertedResidualWithSqueezeExciteInTraining) {
   // The MicroBotNet block, end to end, with batch statistics.
   auto body = std::make_unique<Sequential>();

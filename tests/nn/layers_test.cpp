@@ -1,6 +1,9 @@
 // Forward results against direct reference formulas, BN folding, state names, counts.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
+
 #include "tests/nn/gradient_check.hpp"
 
 namespace mite::nn {
@@ -45,6 +48,70 @@ TEST(Conv2d, FastPathsMatchTheDefinition) {
     const Tensor expected = reference_conv(x, w, &b, params);
     ASSERT_EQ(y.shape(), expected.shape());
     for (std::int64_t i = 0; i < y.numel(); ++i) ASSERT_NEAR(y[i], expected[i], 1e-4) << "element " << i;
+  }
+}
+
+// The per-output float loop over the zero-padded image, taps in (ky, kx) order from 0: what the
+// depthwise path computed before it went channels-last, and what recorded inference results
+// (golden hashes) depend on, bit for bit.
+Tensor depthwise_per_output(const Tensor& x, const Tensor& w, const Conv2dParams& p) {
+  Tensor y(conv2d_output_shape(x.shape(), p));
+  const std::int64_t h = x.dim(2), wd = x.dim(3), ph = h + 2 * p.padding, pw = wd + 2 * p.padding;
+  std::vector<float> padded(static_cast<std::size_t>(ph * pw));
+  for (std::int64_t n = 0; n < y.dim(0); ++n)
+    for (std::int64_t c = 0; c < y.dim(1); ++c) {
+      std::fill(padded.begin(), padded.end(), 0.0f);
+      for (std::int64_t iy = 0; iy < h; ++iy)
+        for (std::int64_t ix = 0; ix < wd; ++ix)
+          padded[static_cast<std::size_t>((iy + p.padding) * pw + ix + p.padding)] = x.at(n, c, iy, ix);
+      for (std::int64_t oy = 0; oy < y.dim(2); ++oy)
+        for (std::int64_t ox = 0; ox < y.dim(3); ++ox) {
+          float sum = 0.0f;
+          for (std::int64_t ky = 0; ky < p.kernel; ++ky)
+            for (std::int64_t kx = 0; kx < p.kernel; ++kx)
+              sum += w.at(c, 0, ky, kx) *
+                     padded[static_cast<std::size_t>((oy * p.stride + ky) * pw + ox * p.stride + kx)];
+          y.at(n, c, oy, ox) = sum;
+        }
+    }
+  return y;
+}
+
+TEST(Conv2d, DepthwiseForwardIsThePerOutputSumBitForBit) {
+  const std::pair<Conv2dParams, Shape> cases[] = {
+      {{24, 24, 3, 2, 1, 24}, {3, 24, 16, 16}}, {{32, 32, 5, 2, 2, 32}, {2, 32, 8, 8}},
+      {{40, 40, 5, 1, 2, 40}, {2, 40, 4, 4}},   {{24, 24, 5, 1, 2, 24}, {2, 24, 2, 2}},
+      {{5, 5, 3, 1, 1, 5}, {1, 5, 7, 3}},       {{6, 6, 7, 3, 3, 6}, {1, 6, 9, 9}}};
+  sim::RandomStream random(5, "test/conv/depthwise");
+  for (const auto& [params, shape] : cases) {
+    const Tensor x = random_tensor(shape, random);
+    Tensor w = random_tensor(conv2d_weight_shape(params), random);
+    for (int finite = 1; finite >= 0; --finite) {
+      // A non-finite weight makes its products with the padding NaN: the padding taps must run.
+      if (!finite) w[1] = std::numeric_limits<float>::infinity();
+      Tensor y;
+      conv2d_forward(x, w, nullptr, params, y);
+      const Tensor expected = depthwise_per_output(x, w, params);
+      ASSERT_EQ(y.shape(), expected.shape());
+      EXPECT_EQ(0, std::memcmp(y.data(), expected.data(), sizeof(float) * static_cast<std::size_t>(y.numel())))
+          << shape_string(shape) << " kernel " << params.kernel << (finite ? "" : ", infinite weight");
+    }
+  }
+}
+
+TEST(Conv2d, WholeBatchPointwiseMatchesPerImage) {
+  // 2x2 maps: 16 images per piece, so 37 images make two full pieces and a partial one.
+  sim::RandomStream random(6, "test/conv/pointwise");
+  const Conv2dParams params{12, 20, 1, 1, 0, 1};
+  for (const Shape& shape : {Shape{37, 12, 2, 2}, Shape{5, 12, 1, 1}, Shape{3, 12, 9, 9}}) {
+    const Tensor x = random_tensor(shape, random);
+    const Tensor w = random_tensor(conv2d_weight_shape(params), random);
+    const Tensor b = random_tensor({params.out_channels}, random);
+    Tensor per_image, whole;
+    conv2d_forward(x, w, &b, params, per_image);
+    conv2d_forward(x, w, &b, params, whole, true);
+    ASSERT_EQ(whole.shape(), per_image.shape());
+    for (std::int64_t i = 0; i < whole.numel(); ++i) ASSERT_NEAR(whole[i], per_image[i], 1e-5) << "element " << i;
   }
 }
 
