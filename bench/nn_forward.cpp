@@ -81,7 +81,7 @@ void BM_MicroBotNetTrainStep(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(batch), benchmark::Counter::kIsIterationInvariantRate);
 }
 // Args: batch, threads. Wall-clock rates: with threads, CPU time would hide the speed-up.
-BENCHMARK(BM_MicroBotNetTrainStep)->Args({64, 1})->Args({128, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MicroBotNetTrainStep)->Args({64, 1})->Args({128, 1})->Args({128, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_Gemm(benchmark::State& state) {
   const std::int64_t n = state.range(0);

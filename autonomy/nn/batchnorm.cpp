@@ -7,6 +7,7 @@
 
 #include "autonomy/nn/parallel.hpp"
 #include "autonomy/nn/scratch.hpp"
+#include "autonomy/nn/small_copy.hpp"
 
 namespace mite::nn {
 namespace {
@@ -39,9 +40,20 @@ struct LaneSum {
 // alone is shorter than the lanes).
 void gather_channel(const float* data, const Layout& l, std::int64_t c, float* out) {
   for (std::int64_t b = 0; b < l.batch; ++b) {
-    const float* x = data + (b * l.channels + c) * l.plane;
-    std::copy(x, x + l.plane, out + b * l.plane);
+    copy_floats(data + (b * l.channels + c) * l.plane, l.plane, out + b * l.plane);
   }
+}
+
+// Runs body(c) for every channel, a block of neighbouring channels per work item. On small maps
+// one channel of one image is a few floats (16 bytes on 2x2), so threads given single channels
+// would keep writing the same cache lines; blocks of at least 64 values per image keep them apart.
+// Channels are independent, so the blocking changes no value.
+template <typename Body>
+void for_channel_blocks(const Layout& l, Body body) {
+  const std::int64_t per_block = l.plane >= 64 ? 1 : (64 + l.plane - 1) / std::max<std::int64_t>(1, l.plane);
+  parallel_for((l.channels + per_block - 1) / per_block, [&](std::int64_t block) {
+    for (std::int64_t c = block * per_block; c < std::min(l.channels, (block + 1) * per_block); ++c) body(c);
+  });
 }
 
 Layout layout_of(const Tensor& input, const Tensor& gamma) {
@@ -65,7 +77,7 @@ void batchnorm_forward_train(const Tensor& input, const Tensor& gamma, const Ten
   if (cache.normalised.shape() != input.shape()) cache.normalised = Tensor(input.shape());
   cache.inv_std.assign(static_cast<std::size_t>(l.channels), 0.0f);
   // Channels are independent and each is reduced in index order by one thread.
-  parallel_for(l.channels, [&](std::int64_t c) {
+  for_channel_blocks(l, [&](std::int64_t c) {
     // Statistics in double, in a fixed order: exact enough and the same on every run.
     thread_local ScratchBuffer run_buffer;
     float* run = run_buffer.get(count);
@@ -115,7 +127,7 @@ void batchnorm_forward_eval(const Tensor& input, const Tensor& gamma, const Tens
   if (output.shape() != input.shape()) output = Tensor(input.shape());
   std::vector<float> scale, shift;
   batchnorm_affine(gamma, beta, running_mean, running_var, params, scale, shift);
-  parallel_for(l.channels, [&](std::int64_t c) {
+  for_channel_blocks(l, [&](std::int64_t c) {
     for (std::int64_t b = 0; b < l.batch; ++b) {
       const std::int64_t offset = (b * l.channels + c) * l.plane;
       const float s = scale[static_cast<std::size_t>(c)], t = shift[static_cast<std::size_t>(c)];
@@ -135,7 +147,7 @@ void batchnorm_backward_train(const Tensor& grad_output, const Tensor& gamma, co
   if (grad_input.shape() != grad_output.shape()) grad_input = Tensor(grad_output.shape());
   const double count = static_cast<double>(l.batch * l.plane);
   const std::int64_t n = l.batch * l.plane;
-  parallel_for(l.channels, [&](std::int64_t c) {
+  for_channel_blocks(l, [&](std::int64_t c) {
     thread_local ScratchBuffer g_buffer, xh_buffer;
     float* g_run = g_buffer.get(n);
     float* xh_run = xh_buffer.get(n);
@@ -164,7 +176,7 @@ void batchnorm_backward_eval(const Tensor& input, const Tensor& grad_output, con
                              Tensor& grad_input, Tensor& grad_gamma, Tensor& grad_beta) {
   const Layout l = layout_of(input, gamma);
   if (grad_input.shape() != input.shape()) grad_input = Tensor(input.shape());
-  parallel_for(l.channels, [&](std::int64_t c) {
+  for_channel_blocks(l, [&](std::int64_t c) {
     const float inv_std = static_cast<float>(1.0 / std::sqrt(static_cast<double>(running_var[c]) + params.eps));
     const float m = running_mean[c], k = gamma[c] * inv_std;
     double sum_g = 0.0, sum_gx = 0.0;

@@ -431,8 +431,11 @@ Tensor Sequential::forward(Tensor input, Mode mode) {
 }
 
 Tensor Sequential::backward(const Tensor& grad_output) {
-  Tensor grad = grad_output;
-  for (auto it = children_.rbegin(); it != children_.rend(); ++it) grad = it->second->backward(grad);
+  if (children_.empty()) return grad_output;
+  // The last child reads grad_output directly: no copy of it.
+  auto it = children_.rbegin();
+  Tensor grad = it->second->backward(grad_output);
+  for (++it; it != children_.rend(); ++it) grad = it->second->backward(grad);
   return grad;
 }
 

@@ -6,6 +6,7 @@
 #include "autonomy/nn/gemm.hpp"
 #include "autonomy/nn/parallel.hpp"
 #include "autonomy/nn/scratch.hpp"
+#include "autonomy/nn/small_copy.hpp"
 
 namespace mite::nn {
 namespace {
@@ -39,7 +40,7 @@ void gather(const float* nchw, std::int64_t channels, std::int64_t plane, const 
   for (std::int64_t b = 0; b < piece.images; ++b) {
     const float* image = nchw + (piece.first + b) * channels * plane;
     for (std::int64_t c = 0; c < channels; ++c)
-      std::copy(image + c * plane, image + (c + 1) * plane, packed + c * columns + b * plane);
+      copy_floats(image + c * plane, plane, packed + c * columns + b * plane);
   }
 }
 
@@ -48,7 +49,7 @@ void scatter(const float* packed, std::int64_t channels, std::int64_t plane, con
   for (std::int64_t b = 0; b < piece.images; ++b) {
     float* image = nchw + (piece.first + b) * channels * plane;
     for (std::int64_t c = 0; c < channels; ++c)
-      std::copy(packed + c * columns + b * plane, packed + c * columns + (b + 1) * plane, image + c * plane);
+      copy_floats(packed + c * columns + b * plane, plane, image + c * plane);
   }
 }
 
