@@ -39,9 +39,13 @@ struct LaneSum {
 // training statistics are lane sums over a single run however small the maps are (a 2x2 map
 // alone is shorter than the lanes).
 void gather_channel(const float* data, const Layout& l, std::int64_t c, float* out) {
-  for (std::int64_t b = 0; b < l.batch; ++b) {
-    copy_floats(data + (b * l.channels + c) * l.plane, l.plane, out + b * l.plane);
-  }
+  for (std::int64_t b = 0; b < l.batch; ++b) copy_floats(data + (b * l.channels + c) * l.plane, l.plane, out + b * l.plane);
+}
+
+// The inverse: a run back into channel c of every image. Element-wise passes run over the runs
+// (one long loop instead of a 4-value loop per image) and are scattered once.
+void scatter_channel(const float* run, const Layout& l, std::int64_t c, float* data) {
+  for (std::int64_t b = 0; b < l.batch; ++b) copy_floats(run + b * l.plane, l.plane, data + (b * l.channels + c) * l.plane);
 }
 
 // Runs body(c) for every channel, a block of neighbouring channels per work item. On small maps
@@ -79,8 +83,10 @@ void batchnorm_forward_train(const Tensor& input, const Tensor& gamma, const Ten
   // Channels are independent and each is reduced in index order by one thread.
   for_channel_blocks(l, [&](std::int64_t c) {
     // Statistics in double, in a fixed order: exact enough and the same on every run.
-    thread_local ScratchBuffer run_buffer;
+    thread_local ScratchBuffer run_buffer, xh_buffer, y_buffer;
     float* run = run_buffer.get(count);
+    float* __restrict xh = xh_buffer.get(count);
+    float* __restrict y = y_buffer.get(count);
     gather_channel(input.data(), l, c, run);
     LaneSum sums, square_sums;
     sums.add(count, [run](std::int64_t i) { return static_cast<double>(run[i]); });
@@ -91,16 +97,12 @@ void batchnorm_forward_train(const Tensor& input, const Tensor& gamma, const Ten
     const float inv_std = static_cast<float>(1.0 / std::sqrt(var + params.eps));
     cache.inv_std[static_cast<std::size_t>(c)] = inv_std;
     const float g = gamma[c], bt = beta[c], m = static_cast<float>(mean);
-    for (std::int64_t b = 0; b < l.batch; ++b) {
-      const std::int64_t offset = (b * l.channels + c) * l.plane;
-      const float* x = input.data() + offset;
-      float* xh = cache.normalised.data() + offset;
-      float* y = output.data() + offset;
-      for (std::int64_t i = 0; i < l.plane; ++i) {
-        xh[i] = (x[i] - m) * inv_std;
-        y[i] = xh[i] * g + bt;
-      }
+    for (std::int64_t i = 0; i < count; ++i) {
+      xh[i] = (run[i] - m) * inv_std;
+      y[i] = xh[i] * g + bt;
     }
+    scatter_channel(xh, l, c, cache.normalised.data());
+    scatter_channel(y, l, c, output.data());
     const double unbiased = squares / static_cast<double>(count - 1);
     running_mean[c] = static_cast<float>((1.0 - params.momentum) * running_mean[c] + params.momentum * mean);
     running_var[c] = static_cast<float>((1.0 - params.momentum) * running_var[c] + params.momentum * unbiased);
@@ -148,9 +150,10 @@ void batchnorm_backward_train(const Tensor& grad_output, const Tensor& gamma, co
   const double count = static_cast<double>(l.batch * l.plane);
   const std::int64_t n = l.batch * l.plane;
   for_channel_blocks(l, [&](std::int64_t c) {
-    thread_local ScratchBuffer g_buffer, xh_buffer;
+    thread_local ScratchBuffer g_buffer, xh_buffer, d_buffer;
     float* g_run = g_buffer.get(n);
     float* xh_run = xh_buffer.get(n);
+    float* __restrict d = d_buffer.get(n);
     gather_channel(grad_output.data(), l, c, g_run);
     gather_channel(cache.normalised.data(), l, c, xh_run);
     LaneSum g_sums, gx_sums;
@@ -161,13 +164,8 @@ void batchnorm_backward_train(const Tensor& grad_output, const Tensor& gamma, co
     grad_beta[c] += static_cast<float>(sum_g);
     const float k = gamma[c] * cache.inv_std[static_cast<std::size_t>(c)];
     const float mean_g = static_cast<float>(sum_g / count), mean_gx = static_cast<float>(sum_gx / count);
-    for (std::int64_t b = 0; b < l.batch; ++b) {
-      const std::int64_t offset = (b * l.channels + c) * l.plane;
-      const float* g = grad_output.data() + offset;
-      const float* xh = cache.normalised.data() + offset;
-      float* d = grad_input.data() + offset;
-      for (std::int64_t i = 0; i < l.plane; ++i) d[i] = k * (g[i] - mean_g - xh[i] * mean_gx);
-    }
+    for (std::int64_t i = 0; i < n; ++i) d[i] = k * (g_run[i] - mean_g - xh_run[i] * mean_gx);
+    scatter_channel(d, l, c, grad_input.data());
   });
 }
 
