@@ -83,6 +83,48 @@ TEST(Trainer, ThreadCountDoesNotChangeABit) {
   EXPECT_EQ(0, std::memcmp(one.data(), three.data(), one.size() * sizeof(float)));
 }
 
+// The shipped network's shape (x0.32, 1x32x32, dropout on) for a few SGD steps at a batch that
+// spans several pieces of the training kernels: 1x1 convolutions on 2x2 maps gather 16 images
+// per piece and on 1x1 maps 64, so 70 images make partial pieces at both; depthwise gradients
+// sum chunks of 8. Every weight and running statistic must come out the same on 1 and 2 threads.
+std::vector<float> microbotnet_x032_after_steps(int threads) {
+  nn::set_thread_count(threads);
+  ModelSpec spec;
+  spec.input_channels = 1;
+  auto model = build_initialised_model(spec, 11);
+  model->seed_streams(11, "");
+  nn::Sgd optimizer(nn::parameters_of(*model), {0.05, 0.9, 5e-4, true});
+  sim::RandomStream random(12, "test/trainer/x032");
+  const std::int64_t batch = 70;
+  nn::Tensor images(input_shape(spec, batch));
+  std::vector<std::int64_t> labels(static_cast<std::size_t>(batch));
+  for (int step = 0; step < 3; ++step) {
+    for (std::int64_t i = 0; i < images.numel(); ++i) images[i] = static_cast<float>(random.uniform(-1.0, 2.0));
+    for (std::int64_t& label : labels) label = static_cast<std::int64_t>(random.uniform_index(10));
+    train_step(*model, optimizer, images, labels);
+  }
+  nn::set_thread_count(1);
+  std::vector<float> all;
+  for (const nn::StateEntry& e : nn::state_of(*model))
+    if (e.value) all.insert(all.end(), e.value->values().begin(), e.value->values().end());
+  return all;
+}
+
+TEST(Trainer, MicroBotNetX032StepsAreTheSameOnOneAndTwoThreads) {
+  const std::vector<float> one = microbotnet_x032_after_steps(1), two = microbotnet_x032_after_steps(2);
+  ASSERT_EQ(one.size(), two.size());
+  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(float)));
+  // And the steps did something: the weights moved away from their initial values.
+  ModelSpec spec;
+  spec.input_channels = 1;
+  auto initial = build_initialised_model(spec, 11);
+  std::vector<float> start;
+  for (const nn::StateEntry& e : nn::state_of(*initial))
+    if (e.value) start.insert(start.end(), e.value->values().begin(), e.value->values().end());
+  ASSERT_EQ(start.size(), one.size());
+  EXPECT_NE(0, std::memcmp(start.data(), one.data(), one.size() * sizeof(float)));
+}
+
 TEST(Trainer, AugmentationShiftsFlipsAndAddsNoise) {
   sim::RandomStream random(1, "test/augment");
   const std::vector<float> image{1, 2, 3, 4}, mirrored{4, 3, 2, 1};
