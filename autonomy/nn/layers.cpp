@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "autonomy/nn/gemm.hpp"
+#include "autonomy/nn/parallel.hpp"
 
 namespace mite::nn {
 namespace {
@@ -18,6 +19,14 @@ LayerCount make_count(const std::string& name, const std::string& kind, const Sh
   count.input_shape = input;
   count.output_shape = output;
   return count;
+}
+
+// y[i] += x[i], in blocks over the worker threads (element-wise: the same values on any split).
+void add_into(float* y, const float* x, std::int64_t n) {
+  constexpr std::int64_t kBlock = 4096;
+  parallel_for((n + kBlock - 1) / kBlock, [&](std::int64_t block) {
+    for (std::int64_t i = block * kBlock; i < std::min(n, (block + 1) * kBlock); ++i) y[i] += x[i];
+  });
 }
 
 [[noreturn]] void no_forward(const std::string& kind) {
@@ -498,15 +507,13 @@ Tensor Residual::forward(Tensor input, Mode mode) {
   if (!shortcut_) return body_->forward(std::move(input), mode);
   Tensor output = body_->forward(input, mode);
   if (output.shape() != input.shape()) output_shape(input.shape());
-  for (std::int64_t i = 0; i < output.numel(); ++i) output[i] += input[i];
+  add_into(output.data(), input.data(), output.numel());
   return output;
 }
 
 Tensor Residual::backward(const Tensor& grad_output) {
   Tensor grad = body_->backward(grad_output);
-  if (shortcut_) {
-    for (std::int64_t i = 0; i < grad.numel(); ++i) grad[i] += grad_output[i];
-  }
+  if (shortcut_) add_into(grad.data(), grad_output.data(), grad.numel());
   return grad;
 }
 
@@ -652,12 +659,15 @@ Tensor SqueezeExcite::forward(Tensor input, Mode mode) {
   }
   const std::int64_t n = input.dim(0), plane = input.dim(2) * input.dim(3);
   Tensor pooled({n, channels_});
-  for (std::int64_t i = 0; i < n * channels_; ++i) {
-    const float* x = input.data() + i * plane;
-    float sum = 0.0f;
-    for (std::int64_t j = 0; j < plane; ++j) sum += x[j];
-    pooled[i] = sum / static_cast<float>(plane);
-  }
+  // Per image in parallel; every (image, channel) value is computed as in a serial loop.
+  parallel_for(n, [&](std::int64_t b) {
+    for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
+      const float* x = input.data() + i * plane;
+      float sum = 0.0f;
+      for (std::int64_t j = 0; j < plane; ++j) sum += x[j];
+      pooled[i] = sum / static_cast<float>(plane);
+    }
+  });
   Tensor gate = fc_.forward(std::move(pooled), mode);
   // At inference the input is scaled in place; otherwise it is kept for the backward pass.
   Tensor output;
@@ -666,11 +676,13 @@ Tensor SqueezeExcite::forward(Tensor input, Mode mode) {
   } else {
     output = input;
   }
-  for (std::int64_t i = 0; i < n * channels_; ++i) {
-    float* y = output.data() + i * plane;
-    const float g = gate[i];
-    for (std::int64_t j = 0; j < plane; ++j) y[j] *= g;
-  }
+  parallel_for(n, [&](std::int64_t b) {
+    for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
+      float* y = output.data() + i * plane;
+      const float g = gate[i];
+      for (std::int64_t j = 0; j < plane; ++j) y[j] *= g;
+    }
+  });
   if (mode != Mode::inference) {
     input_ = std::move(input);
     gate_ = std::move(gate);
@@ -686,23 +698,27 @@ Tensor SqueezeExcite::backward(const Tensor& grad_output) {
   const std::int64_t n = input_.dim(0), plane = input_.dim(2) * input_.dim(3);
   Tensor grad_gate({n, channels_});
   Tensor grad_input(input_.shape());
-  for (std::int64_t i = 0; i < n * channels_; ++i) {
-    const float* x = input_.data() + i * plane;
-    const float* g = grad_output.data() + i * plane;
-    float* d = grad_input.data() + i * plane;
-    float sum = 0.0f;
-    for (std::int64_t j = 0; j < plane; ++j) {
-      sum += g[j] * x[j];
-      d[j] = g[j] * gate_[i];
+  parallel_for(n, [&](std::int64_t b) {
+    for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
+      const float* x = input_.data() + i * plane;
+      const float* g = grad_output.data() + i * plane;
+      float* d = grad_input.data() + i * plane;
+      float sum = 0.0f;
+      for (std::int64_t j = 0; j < plane; ++j) {
+        sum += g[j] * x[j];
+        d[j] = g[j] * gate_[i];
+      }
+      grad_gate[i] = sum;
     }
-    grad_gate[i] = sum;
-  }
+  });
   const Tensor grad_pooled = fc_.backward(grad_gate);
-  for (std::int64_t i = 0; i < n * channels_; ++i) {
-    const float share = grad_pooled[i] / static_cast<float>(plane);
-    float* d = grad_input.data() + i * plane;
-    for (std::int64_t j = 0; j < plane; ++j) d[j] += share;
-  }
+  parallel_for(n, [&](std::int64_t b) {
+    for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
+      const float share = grad_pooled[i] / static_cast<float>(plane);
+      float* d = grad_input.data() + i * plane;
+      for (std::int64_t j = 0; j < plane; ++j) d[j] += share;
+    }
+  });
   return grad_input;
 }
 
