@@ -21,11 +21,25 @@ LayerCount make_count(const std::string& name, const std::string& kind, const Sh
   return count;
 }
 
-// y[i] += x[i], in blocks over the worker threads (element-wise: the same values on any split).
+// Values per parallel work item of the element-wise loops here: a parallel_for costs tens of
+// microseconds on a shared machine, so small tensors stay on one thread (any split gives the
+// same values).
+constexpr std::int64_t kParallelBlock = 16384;
+
+// y[i] += x[i], in blocks over the worker threads.
 void add_into(float* y, const float* x, std::int64_t n) {
-  constexpr std::int64_t kBlock = 4096;
+  constexpr std::int64_t kBlock = kParallelBlock;
   parallel_for((n + kBlock - 1) / kBlock, [&](std::int64_t block) {
     for (std::int64_t i = block * kBlock; i < std::min(n, (block + 1) * kBlock); ++i) y[i] += x[i];
+  });
+}
+
+// Calls body(b) for every image b of `n`, in blocks of images holding about kParallelBlock values.
+template <typename Body>
+void for_image_blocks(std::int64_t n, std::int64_t values_per_image, Body body) {
+  const std::int64_t per_block = std::max<std::int64_t>(1, kParallelBlock / std::max<std::int64_t>(1, values_per_image));
+  parallel_for((n + per_block - 1) / per_block, [&](std::int64_t block) {
+    for (std::int64_t b = block * per_block; b < std::min(n, (block + 1) * per_block); ++b) body(b);
   });
 }
 
@@ -659,8 +673,8 @@ Tensor SqueezeExcite::forward(Tensor input, Mode mode) {
   }
   const std::int64_t n = input.dim(0), plane = input.dim(2) * input.dim(3);
   Tensor pooled({n, channels_});
-  // Per image in parallel; every (image, channel) value is computed as in a serial loop.
-  parallel_for(n, [&](std::int64_t b) {
+  // Blocks of images in parallel; every (image, channel) value is computed as in a serial loop.
+  for_image_blocks(n, channels_ * plane, [&](std::int64_t b) {
     for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
       const float* x = input.data() + i * plane;
       float sum = 0.0f;
@@ -676,7 +690,7 @@ Tensor SqueezeExcite::forward(Tensor input, Mode mode) {
   } else {
     output = input;
   }
-  parallel_for(n, [&](std::int64_t b) {
+  for_image_blocks(n, channels_ * plane, [&](std::int64_t b) {
     for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
       float* y = output.data() + i * plane;
       const float g = gate[i];
@@ -698,7 +712,7 @@ Tensor SqueezeExcite::backward(const Tensor& grad_output) {
   const std::int64_t n = input_.dim(0), plane = input_.dim(2) * input_.dim(3);
   Tensor grad_gate({n, channels_});
   Tensor grad_input(input_.shape());
-  parallel_for(n, [&](std::int64_t b) {
+  for_image_blocks(n, channels_ * plane, [&](std::int64_t b) {
     for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
       const float* x = input_.data() + i * plane;
       const float* g = grad_output.data() + i * plane;
@@ -712,7 +726,7 @@ Tensor SqueezeExcite::backward(const Tensor& grad_output) {
     }
   });
   const Tensor grad_pooled = fc_.backward(grad_gate);
-  parallel_for(n, [&](std::int64_t b) {
+  for_image_blocks(n, channels_ * plane, [&](std::int64_t b) {
     for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
       const float share = grad_pooled[i] / static_cast<float>(plane);
       float* d = grad_input.data() + i * plane;
