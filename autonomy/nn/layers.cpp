@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "autonomy/nn/gemm.hpp"
+#include "autonomy/nn/parallel.hpp"
 
 namespace mite::nn {
 namespace {
@@ -18,6 +19,28 @@ LayerCount make_count(const std::string& name, const std::string& kind, const Sh
   count.input_shape = input;
   count.output_shape = output;
   return count;
+}
+
+// Values per parallel work item of the element-wise loops here: a parallel_for costs tens of
+// microseconds on a shared machine, so small tensors stay on one thread (any split gives the
+// same values).
+constexpr std::int64_t kParallelBlock = 16384;
+
+// y[i] += x[i], in blocks over the worker threads.
+void add_into(float* y, const float* x, std::int64_t n) {
+  constexpr std::int64_t kBlock = kParallelBlock;
+  parallel_for((n + kBlock - 1) / kBlock, [&](std::int64_t block) {
+    for (std::int64_t i = block * kBlock; i < std::min(n, (block + 1) * kBlock); ++i) y[i] += x[i];
+  });
+}
+
+// Calls body(b) for every image b of `n`, in blocks of images holding about kParallelBlock values.
+template <typename Body>
+void for_image_blocks(std::int64_t n, std::int64_t values_per_image, Body body) {
+  const std::int64_t per_block = std::max<std::int64_t>(1, kParallelBlock / std::max<std::int64_t>(1, values_per_image));
+  parallel_for((n + per_block - 1) / per_block, [&](std::int64_t block) {
+    for (std::int64_t b = block * per_block; b < std::min(n, (block + 1) * per_block); ++b) body(b);
+  });
 }
 
 [[noreturn]] void no_forward(const std::string& kind) {
@@ -60,7 +83,7 @@ Shape Conv2d::output_shape(const Shape& input) const { return conv2d_output_shap
 
 Tensor Conv2d::forward(Tensor input, Mode mode) {
   Tensor output;
-  conv2d_forward(input, weight, has_bias_ ? &bias : nullptr, params_, output);
+  conv2d_forward(input, weight, has_bias_ ? &bias : nullptr, params_, output, mode == Mode::train);
   if (mode != Mode::inference) {
     input_ = std::move(input);
   } else {
@@ -431,8 +454,11 @@ Tensor Sequential::forward(Tensor input, Mode mode) {
 }
 
 Tensor Sequential::backward(const Tensor& grad_output) {
-  Tensor grad = grad_output;
-  for (auto it = children_.rbegin(); it != children_.rend(); ++it) grad = it->second->backward(grad);
+  if (children_.empty()) return grad_output;
+  // The last child reads grad_output directly: no copy of it.
+  auto it = children_.rbegin();
+  Tensor grad = it->second->backward(grad_output);
+  for (++it; it != children_.rend(); ++it) grad = it->second->backward(grad);
   return grad;
 }
 
@@ -495,15 +521,13 @@ Tensor Residual::forward(Tensor input, Mode mode) {
   if (!shortcut_) return body_->forward(std::move(input), mode);
   Tensor output = body_->forward(input, mode);
   if (output.shape() != input.shape()) output_shape(input.shape());
-  for (std::int64_t i = 0; i < output.numel(); ++i) output[i] += input[i];
+  add_into(output.data(), input.data(), output.numel());
   return output;
 }
 
 Tensor Residual::backward(const Tensor& grad_output) {
   Tensor grad = body_->backward(grad_output);
-  if (shortcut_) {
-    for (std::int64_t i = 0; i < grad.numel(); ++i) grad[i] += grad_output[i];
-  }
+  if (shortcut_) add_into(grad.data(), grad_output.data(), grad.numel());
   return grad;
 }
 
@@ -649,12 +673,15 @@ Tensor SqueezeExcite::forward(Tensor input, Mode mode) {
   }
   const std::int64_t n = input.dim(0), plane = input.dim(2) * input.dim(3);
   Tensor pooled({n, channels_});
-  for (std::int64_t i = 0; i < n * channels_; ++i) {
-    const float* x = input.data() + i * plane;
-    float sum = 0.0f;
-    for (std::int64_t j = 0; j < plane; ++j) sum += x[j];
-    pooled[i] = sum / static_cast<float>(plane);
-  }
+  // Blocks of images in parallel; every (image, channel) value is computed as in a serial loop.
+  for_image_blocks(n, channels_ * plane, [&](std::int64_t b) {
+    for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
+      const float* x = input.data() + i * plane;
+      float sum = 0.0f;
+      for (std::int64_t j = 0; j < plane; ++j) sum += x[j];
+      pooled[i] = sum / static_cast<float>(plane);
+    }
+  });
   Tensor gate = fc_.forward(std::move(pooled), mode);
   // At inference the input is scaled in place; otherwise it is kept for the backward pass.
   Tensor output;
@@ -663,11 +690,13 @@ Tensor SqueezeExcite::forward(Tensor input, Mode mode) {
   } else {
     output = input;
   }
-  for (std::int64_t i = 0; i < n * channels_; ++i) {
-    float* y = output.data() + i * plane;
-    const float g = gate[i];
-    for (std::int64_t j = 0; j < plane; ++j) y[j] *= g;
-  }
+  for_image_blocks(n, channels_ * plane, [&](std::int64_t b) {
+    for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
+      float* y = output.data() + i * plane;
+      const float g = gate[i];
+      for (std::int64_t j = 0; j < plane; ++j) y[j] *= g;
+    }
+  });
   if (mode != Mode::inference) {
     input_ = std::move(input);
     gate_ = std::move(gate);
@@ -683,23 +712,27 @@ Tensor SqueezeExcite::backward(const Tensor& grad_output) {
   const std::int64_t n = input_.dim(0), plane = input_.dim(2) * input_.dim(3);
   Tensor grad_gate({n, channels_});
   Tensor grad_input(input_.shape());
-  for (std::int64_t i = 0; i < n * channels_; ++i) {
-    const float* x = input_.data() + i * plane;
-    const float* g = grad_output.data() + i * plane;
-    float* d = grad_input.data() + i * plane;
-    float sum = 0.0f;
-    for (std::int64_t j = 0; j < plane; ++j) {
-      sum += g[j] * x[j];
-      d[j] = g[j] * gate_[i];
+  for_image_blocks(n, channels_ * plane, [&](std::int64_t b) {
+    for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
+      const float* x = input_.data() + i * plane;
+      const float* g = grad_output.data() + i * plane;
+      float* d = grad_input.data() + i * plane;
+      float sum = 0.0f;
+      for (std::int64_t j = 0; j < plane; ++j) {
+        sum += g[j] * x[j];
+        d[j] = g[j] * gate_[i];
+      }
+      grad_gate[i] = sum;
     }
-    grad_gate[i] = sum;
-  }
+  });
   const Tensor grad_pooled = fc_.backward(grad_gate);
-  for (std::int64_t i = 0; i < n * channels_; ++i) {
-    const float share = grad_pooled[i] / static_cast<float>(plane);
-    float* d = grad_input.data() + i * plane;
-    for (std::int64_t j = 0; j < plane; ++j) d[j] += share;
-  }
+  for_image_blocks(n, channels_ * plane, [&](std::int64_t b) {
+    for (std::int64_t i = b * channels_; i < (b + 1) * channels_; ++i) {
+      const float share = grad_pooled[i] / static_cast<float>(plane);
+      float* d = grad_input.data() + i * plane;
+      for (std::int64_t j = 0; j < plane; ++j) d[j] += share;
+    }
+  });
   return grad_input;
 }
 
