@@ -20,6 +20,7 @@ std::vector<std::string> KltParams::validate() const {
   }
   if (max_iterations < 1) problems.push_back("max_iterations: expected an integer >= 1, got " + std::to_string(max_iterations));
   if (!(epsilon > 0.0) || !std::isfinite(epsilon)) problems.push_back("epsilon: expected a finite number > 0");
+  if (!(max_error >= 0.0) || !std::isfinite(max_error)) problems.push_back("max_error: expected a finite number >= 0");
   return problems;
 }
 
@@ -136,7 +137,8 @@ VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const V
     std::vector<cv::Point2f> previous_kept;
     for (std::size_t i = 0; i < tracked_points.size(); ++i) {
       const cv::Point2f& p = tracked_points[i];
-      if (!status[i] || p.x < 0.0f || p.y < 0.0f || p.x > static_cast<float>(current.cols - 1) ||
+      const bool too_different = params.klt.max_error > 0.0 && static_cast<double>(error[i]) > params.klt.max_error;
+      if (!status[i] || too_different || p.x < 0.0f || p.y < 0.0f || p.x > static_cast<float>(current.cols - 1) ||
           p.y > static_cast<float>(current.rows - 1)) {
         continue;
       }

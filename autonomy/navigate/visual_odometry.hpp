@@ -27,6 +27,13 @@ struct KltParams {
   int pyramid_levels = 3;   // levels above the full-resolution image (OpenCV's maxLevel)
   int max_iterations = 30;
   double epsilon = 0.01;
+  // Drop a track whose final patch error (OpenCV's: mean absolute grey-level difference over
+  // the window, 0-255) is above this; 0 keeps every track LK reports found. LK reports
+  // success for patches it has pulled onto the wrong place (near ground under fast forward
+  // motion, whose patches warp), and those tracks are what makes RANSAC slow and wrong.
+  // The error has a floor set by the sensor noise (about 1.13 sigma), so a limit suits one
+  // noise level: set it per scenario.
+  double max_error = 0.0;
 
   std::vector<std::string> validate() const;
 };

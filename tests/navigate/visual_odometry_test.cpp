@@ -84,6 +84,39 @@ TEST(VisualOdometry, RecoversKnownMotionBetweenTwoFrames) {
   EXPECT_GT(start.work.detector.comparisons, 0u);
 }
 
+// LK reports "found" for patches it could not match; the error limit drops them. The second
+// frame is the first with its right half replaced by strong noise: with the limit, no track
+// survives there; without it, LK keeps many.
+TEST(VisualOdometry, TrackErrorLimitDropsTracksThatDoNotMatch) {
+  const SyntheticRoom room;
+  const cv::Mat first = room.render(Pose::Identity(), testing::test_camera(kSize), kSize);
+  sim::RandomStream noise(9, "test/vo/klt_error");
+  cv::Mat second = first.clone();
+  const cv::Mat noisy = testing::add_gaussian_noise(first, 60.0, noise);
+  noisy(cv::Rect(64, 0, 64, 128)).copyTo(second(cv::Rect(64, 0, 64, 128)));
+
+  auto tracked_in_noise = [&](double max_error, std::size_t& tracked) {
+    VoParams params = test_params();
+    params.min_tracked = 1;  // keep the tracked points, so they can be inspected
+    params.klt.max_error = max_error;
+    VoState state = initial_vo_state(params);
+    vo_step(state, first, 0.0, params);
+    tracked = vo_step(state, second, 0.1, params).tracked;
+    std::size_t in_noise = 0;
+    // Beyond half a window from the boundary, a patch sees only noise.
+    for (const cv::Point2f& p : state.previous_points) in_noise += p.x > 64.0f + 8.0f;
+    return in_noise;
+  };
+  std::size_t tracked_all = 0, tracked_limited = 0;
+  const std::size_t kept_without_limit = tracked_in_noise(0.0, tracked_all);
+  const std::size_t kept_with_limit = tracked_in_noise(12.0, tracked_limited);
+  std::printf("tracks in the noisy half: %zu of %zu without a limit, %zu of %zu with 12\n", kept_without_limit,
+              tracked_all, kept_with_limit, tracked_limited);
+  EXPECT_GE(kept_without_limit, 20u);
+  EXPECT_EQ(kept_with_limit, 0u);
+  EXPECT_GE(tracked_limited, 40u);  // the clean half still tracks
+}
+
 TEST(VisualOdometry, ShortSequenceFollowsGroundTruth) {
   const SyntheticRoom room;
   const Trajectory truth = testing::forward_trajectory(40, 0.06, 0.01);
@@ -161,10 +194,12 @@ TEST(VisualOdometry, RefusesBadInput) {
   VoParams params = test_params();
   params.camera.fx = 0.0;
   params.klt.window = 1;
+  params.klt.max_error = -1.0;
   const auto problems = params.validate();
-  ASSERT_EQ(problems.size(), 2u);
+  ASSERT_EQ(problems.size(), 3u);
   EXPECT_EQ(problems[0].rfind("camera/fx", 0), 0u);
   EXPECT_EQ(problems[1].rfind("klt/window", 0), 0u);
+  EXPECT_EQ(problems[2].rfind("klt/max_error", 0), 0u);
   VoState state = initial_vo_state(test_params());
   EXPECT_THROW(vo_step(state, cv::Mat(), 0.0, test_params()), std::invalid_argument);
   vo_step(state, cv::Mat(kSize, CV_8UC1, cv::Scalar(0)), 0.0, test_params());

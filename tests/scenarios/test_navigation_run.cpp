@@ -82,6 +82,7 @@ TEST(NavigationRun, BadVisualOdometryInputIsRefusedWithItsPath) {
       {"/robots/0/tasks/0/slipd_mask=\"none.txt\"", "/robots/0/tasks/0/slipd_mask: "},
       {"/robots/0/tasks/0/dynamic_threshold={\"up_rate\": 0.5}", "/robots/0/tasks/0/dynamic_threshold/up_rate: expected a number in (1, 10]"},
       {"/robots/0/camera/enabled=false", "/robots/0/tasks/0/kind: visual_odometry needs a camera"},
+      {"/robots/0/tasks/0/klt={\"max_error\": -1}", "/robots/0/tasks/0/klt/max_error: expected a number in [0, 255]"},
   };
   for (const auto& [set, expected] : cases) {
     std::vector<std::string> argv = {MITE_BINARY, "validate", kExample, "--set", set};
