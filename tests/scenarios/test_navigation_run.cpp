@@ -45,8 +45,9 @@ TEST(NavigationRun, OneEstimatePerFrameAndBoundedError) {
   const std::string csv = mite::testing::read_text_file(dir + "/" + nav["trajectory_csv"].get<std::string>());
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), nav["frames"].get<int>() + 1);  // header + one line a frame
   EXPECT_NEAR(nav["path_length_m"].get<double>(), 2.0, 0.1);
-  // Measured 0.057 m after the similarity alignment on this 2 m path (docs/RESULTS.md).
-  EXPECT_LT(nav["ate"]["rmse_m"].get<double>(), 0.15);
+  // Measured 0.015 m after the similarity alignment on this 2 m path (0.057 m before the walls
+  // carried a texture coarse enough to show at 128 x 128; docs/RESULTS.md).
+  EXPECT_LT(nav["ate"]["rmse_m"].get<double>(), 0.05);
   EXPECT_GT(nav["pose_updates"].get<int>(), nav["frames"].get<int>() * 9 / 10);
   // The work was charged to the robot as compute/vo, MACs and comparisons.
   bool macs = false, comparisons = false;
