@@ -10,6 +10,7 @@ add_library(mite_render
   texture_upload.cpp
   renderer.cpp
   label_stats.cpp
+  coverage_bound.cpp
   textures.cpp
   noise.cpp
   exposure.cpp

@@ -144,6 +144,8 @@ VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<C
   ObjectReader klt = t.object("klt");
   p.klt.window = static_cast<int>(klt.integer("window", p.klt.window, 3, 101));
   p.klt.pyramid_levels = static_cast<int>(klt.integer("pyramid_levels", p.klt.pyramid_levels, 0, 8));
+  p.klt.max_iterations = static_cast<int>(klt.integer("max_iterations", p.klt.max_iterations, 1, 1000));
+  p.klt.epsilon = klt.number("epsilon", p.klt.epsilon, Range::left_open(0.0, 100.0));
   p.klt.max_error = klt.number("max_error", p.klt.max_error, Range::closed(0.0, 255.0));
   klt.finish();
   ObjectReader ransac = t.object("ransac");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "autonomy/navigate/trajectory_metrics.hpp"
 #include "render/camera.hpp"
 #include "render/context.hpp"
+#include "render/coverage_bound.hpp"
 #include "render/label_stats.hpp"
 #include "render/renderer.hpp"
 #include "render/image.hpp"
@@ -340,6 +342,18 @@ void run_classify_step(RunState& run, RobotRun& robot, ClassifyRun& task) {
       });
 }
 
+// Whether any card (a primitive with a class) can cover the fewest pixels a classifier needs:
+// when none can, the label pass and the classifiers would find nothing, so both are skipped.
+// An upper bound, never an estimate, so the run is the same as if the pass had been made.
+bool some_card_can_trigger(const render::Scene& scene, const render::CameraParams& camera, const Eigen::Isometry3d& pose,
+                           const std::vector<ClassifyRun>& classifiers) {
+  std::int64_t fewest = std::numeric_limits<std::int64_t>::max();
+  for (const auto& task : classifiers) fewest = std::min(fewest, task.config->classify->min_pixels);
+  for (const auto& p : scene.primitives)
+    if (p.class_id > 0 && static_cast<std::int64_t>(render::max_pixels_covered(p, camera, pose)) >= fewest) return true;
+  return false;
+}
+
 // One exposure: render what the camera sees now, add its noise, pay for the pixels read.
 void expose_camera(RunState& run, RobotRun& robot) {
   if (!robot.alive) return;
@@ -365,7 +379,7 @@ void expose_camera(RunState& run, RobotRun& robot) {
   if (!robot.alive) return;
   const Eigen::Isometry3d pose = camera_pose(run, robot);
   for (auto& vo : robot.visual_odometry) run_visual_odometry_step(run, robot, vo, pose);
-  if (!robot.classifiers.empty()) {
+  if (!robot.classifiers.empty() && some_card_can_trigger(run.scene, setup.config.camera, pose, robot.classifiers)) {
     render::render_labels(run.scene, setup.config.camera, pose, /*with_depth=*/false, robot.labels);
     for (auto& task : robot.classifiers) run_classify_step(run, robot, task);
   }
