@@ -58,7 +58,10 @@ World::World(const WorldParams& params) : params_(params) {
   if (params.dt <= 0) throw std::invalid_argument("physics dt must be > 0");
   init_ode();
   world_ = dWorldCreate();
-  space_ = dHashSpaceCreate(nullptr);
+  // Static geoms and body geoms in separate spaces: static pairs are never tested, and each body
+  // is tested against the static set by AABB alone, without rebuilding a hash over the walls.
+  static_space_ = dSimpleSpaceCreate(nullptr);
+  body_space_ = dHashSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
   dWorldSetGravity(world_, params.gravity.x(), params.gravity.y(), params.gravity.z());
   dWorldSetQuickStepNumIterations(world_, params.solver_iterations);
@@ -68,7 +71,7 @@ World::World(const WorldParams& params) : params_(params) {
   // ODE's seed is an unsigned long; fold the 64-bit scenario seed into it.
   ode_random_state_ = static_cast<unsigned long>(params.seed ^ (params.seed >> 32));
   if (params.ground) {
-    dGeomID plane = dCreatePlane(space_, 0, 0, 1, 0);
+    dGeomID plane = dCreatePlane(static_space_, 0, 0, 1, 0);
     register_geom(plane, params.ground_surface);
     static_geoms_.push_back(plane);
   }
@@ -76,16 +79,17 @@ World::World(const WorldParams& params) : params_(params) {
 
 World::~World() {
   if (contacts_) dJointGroupDestroy(contacts_);
-  if (space_) dSpaceDestroy(space_);  // destroys the geoms it contains
+  if (body_space_) dSpaceDestroy(body_space_);  // destroys the geoms it contains
+  if (static_space_) dSpaceDestroy(static_space_);
   if (world_) dWorldDestroy(world_);  // destroys bodies and joints
 }
 
-dGeomID World::make_geom(const Shape& shape) {
+dGeomID World::make_geom(const Shape& shape, dSpaceID space) {
   switch (shape.kind) {
-    case ShapeKind::box: return dCreateBox(space_, shape.size.x(), shape.size.y(), shape.size.z());
-    case ShapeKind::sphere: return dCreateSphere(space_, shape.radius);
-    case ShapeKind::cylinder: return dCreateCylinder(space_, shape.radius, shape.length);
-    case ShapeKind::capsule: return dCreateCapsule(space_, shape.radius, shape.length);
+    case ShapeKind::box: return dCreateBox(space, shape.size.x(), shape.size.y(), shape.size.z());
+    case ShapeKind::sphere: return dCreateSphere(space, shape.radius);
+    case ShapeKind::cylinder: return dCreateCylinder(space, shape.radius, shape.length);
+    case ShapeKind::capsule: return dCreateCapsule(space, shape.radius, shape.length);
   }
   throw std::invalid_argument("unknown shape kind");
 }
@@ -111,7 +115,7 @@ BodyIndex World::add_body(const BodySpec& spec) {
   set_pose(body, spec.pose);
   dBodySetLinearVel(body, spec.linear_velocity.x(), spec.linear_velocity.y(), spec.linear_velocity.z());
   dBodySetAngularVel(body, spec.angular_velocity.x(), spec.angular_velocity.y(), spec.angular_velocity.z());
-  dGeomID geom = make_geom(s);
+  dGeomID geom = make_geom(s, body_space_);
   dGeomSetBody(geom, body);
   register_geom(geom, spec.surface);
   bodies_.push_back(Body{spec.name, body, geom});
@@ -119,7 +123,7 @@ BodyIndex World::add_body(const BodySpec& spec) {
 }
 
 void World::add_obstacle(const ObstacleSpec& spec) {
-  dGeomID geom = make_geom(spec.shape);
+  dGeomID geom = make_geom(spec.shape, static_space_);
   dGeomSetPosition(geom, spec.pose.position.x(), spec.pose.position.y(), spec.pose.position.z());
   const Eigen::Quaterniond q = spec.pose.orientation.normalized();
   const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
@@ -144,7 +148,8 @@ void collect_pair(void* data, dGeomID a, dGeomID b) {
 
 void World::collide() {
   CandidatePairs candidates;
-  dSpaceCollide(space_, &candidates, &collect_pair);
+  dSpaceCollide(body_space_, &candidates, &collect_pair);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(body_space_), reinterpret_cast<dGeomID>(static_space_), &candidates, &collect_pair);
   // Order the pairs by stable ids so contact joints are created in the same order every run.
   auto id_of = [](dGeomID g) { return static_cast<const GeomInfo*>(dGeomGetData(g))->id; };
   for (auto& p : candidates.pairs)

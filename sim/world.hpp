@@ -133,7 +133,7 @@ class World {
     std::uint32_t id;  // creation order: the stable key of the contact order
     Surface surface;
   };
-  dxGeom* make_geom(const Shape& shape);
+  dxGeom* make_geom(const Shape& shape, dxSpace* space);
   void register_geom(dxGeom* geom, const Surface& surface);
   void collide();
   std::optional<std::string> first_non_finite_body() const;
@@ -143,7 +143,8 @@ class World {
   Time time_ = 0;
   unsigned long ode_random_state_;
   dxWorld* world_ = nullptr;
-  dxSpace* space_ = nullptr;
+  dxSpace* static_space_ = nullptr;  // the ground and obstacles
+  dxSpace* body_space_ = nullptr;    // the bodies' geoms
   dxJointGroup* contacts_ = nullptr;
   std::vector<Body> bodies_;
   std::vector<std::unique_ptr<GeomInfo>> geom_info_;
