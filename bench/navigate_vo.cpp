@@ -41,16 +41,27 @@ const VoFixture& fixture(DetectorKind kind, double noise_sigma) {
   return f;
 }
 
+// The LK settings of scenarios/examples/explore.json: a 15 x 15 window on 2 levels, dropping
+// tracks whose patch error is above 24.
+VoParams with_explore_tracking(VoParams params) {
+  params.klt.window = 15;
+  params.klt.pyramid_levels = 2;
+  params.klt.max_error = 24.0;
+  return params;
+}
+
 // Mean cost per frame over a 40-frame sequence (detections included where they happen).
+// Args: detector kind, noise sigma, and 0 for the library's LK defaults or 1 for explore's.
 void BM_VoSequence128(benchmark::State& state) {
   cv::setNumThreads(1);
   const auto kind = static_cast<DetectorKind>(state.range(0));
   const VoFixture& f = fixture(kind, static_cast<double>(state.range(1)));
+  const VoParams params = state.range(2) == 0 ? f.params : with_explore_tracking(f.params);
   VoStepWork work;
   for (auto _ : state) {
-    VoState vo = initial_vo_state(f.params);
+    VoState vo = initial_vo_state(params);
     for (std::size_t i = 0; i < f.frames.size(); ++i) {
-      const VoStepResult step = vo_step(vo, f.frames[i], f.scales[i], f.params);
+      const VoStepResult step = vo_step(vo, f.frames[i], f.scales[i], params);
       benchmark::DoNotOptimize(step.pose);
       work += step.work;
     }
@@ -62,13 +73,17 @@ void BM_VoSequence128(benchmark::State& state) {
   state.counters["detector_mac_per_frame"] = static_cast<double>(work.detector.macs) / frames;
   state.counters["klt_points_per_frame"] = static_cast<double>(work.tracker.points) / frames;
   state.counters["ransac_hyp_per_frame"] = static_cast<double>(work.ransac.hypotheses) / frames;
-  state.SetLabel(std::string(to_string(kind)) + " sigma " + std::to_string(state.range(1)));
+  state.SetLabel(std::string(to_string(kind)) + " sigma " + std::to_string(state.range(1)) +
+                 (state.range(2) == 0 ? ", LK 21x21/3" : ", LK 15x15/2, max_error 24"));
 }
 BENCHMARK(BM_VoSequence128)
-    ->Args({static_cast<int>(DetectorKind::fast), 0})
-    ->Args({static_cast<int>(DetectorKind::fast_dt), 0})
-    ->Args({static_cast<int>(DetectorKind::fast_dt), 20})
-    ->Args({static_cast<int>(DetectorKind::slipd), 0})
+    ->Args({static_cast<int>(DetectorKind::fast), 0, 0})
+    ->Args({static_cast<int>(DetectorKind::fast_dt), 0, 0})
+    ->Args({static_cast<int>(DetectorKind::fast_dt), 20, 0})
+    ->Args({static_cast<int>(DetectorKind::slipd), 0, 0})
+    ->Args({static_cast<int>(DetectorKind::fast), 0, 1})
+    ->Args({static_cast<int>(DetectorKind::fast_dt), 0, 1})
+    ->Args({static_cast<int>(DetectorKind::fast_dt), 20, 1})
     ->Unit(benchmark::kMillisecond);
 
 // One tracking step (no re-detection) from a warmed-up state; args: LK window, pyramid levels.
