@@ -24,6 +24,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d video calib3d imgcodecs)
+# What mite's libraries and binaries link: everything but imgcodecs, which only the image-file
+# module loaded on first use links (render/image_codecs.hpp: 139 libraries, 0.15-0.3 s of start-up).
+set(MITE_OPENCV_LIBS opencv_core opencv_imgproc opencv_features2d opencv_video opencv_calib3d)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)

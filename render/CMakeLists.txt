@@ -19,7 +19,18 @@ add_library(mite_render
 target_include_directories(mite_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mite_render
   PUBLIC mite_sim Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA ${OpenCV_LIBS})
+  PRIVATE PkgConfig::OSMESA ${MITE_OPENCV_LIBS} mite_image_codecs)
+
+# Image files through a module loaded on first use (image_codecs.hpp says why): the module is
+# the only target that links OpenCV's imgcodecs; the loader finds it by its build path.
+add_library(mite_image_codecs_module MODULE image_codecs_module.cpp)
+target_link_libraries(mite_image_codecs_module PRIVATE opencv_imgcodecs opencv_core)
+set_target_properties(mite_image_codecs_module PROPERTIES CXX_VISIBILITY_PRESET hidden)
+add_library(mite_image_codecs STATIC image_codecs.cpp)
+target_include_directories(mite_image_codecs PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mite_image_codecs PUBLIC opencv_core PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(mite_image_codecs PRIVATE MITE_IMAGE_CODECS_MODULE="$<TARGET_FILE:mite_image_codecs_module>")
+add_dependencies(mite_image_codecs mite_image_codecs_module)
 
 # Renders the demo world and prints the driver and frame hashes: the determinism experiment of
 # docs/RENDERING.md runs it under different rasteriser settings.

@@ -1,6 +1,8 @@
 #include "render/image.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+#include "render/image_codecs.hpp"
+
+#include <opencv2/imgcodecs.hpp>  // the cv::IMREAD_* flags only
 #include <opencv2/imgproc.hpp>
 #include <fstream>
 #include <stdexcept>
@@ -59,7 +61,7 @@ void write_png(const std::filesystem::path& file, const Image& image) {
     to_write = view;
   bool written = false;
   try {
-    written = cv::imwrite(file.string(), to_write);
+    written = imwrite_file(file.string(), to_write);
   } catch (const cv::Exception& e) {
     throw std::runtime_error("image file '" + file.string() + "': cannot be written: " + e.what());
   }
@@ -84,7 +86,7 @@ Image read_image(const std::filesystem::path& file, int channels) {
   cv::Mat decoded;
   try {
     if (!bytes.empty())
-      decoded = cv::imdecode(bytes, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
+      decoded = imdecode_bytes(bytes, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
     throw std::runtime_error("image file '" + file.string() + "': cannot be decoded: " + e.what());
   }

@@ -15,11 +15,11 @@ add_library(mite_scenarios
   numeric_guards.cpp
   runner.cpp
 )
-target_link_libraries(mite_scenarios PUBLIC mite_sim mite_energy mite_robots mite_render mite_navigate mite_classify nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+target_link_libraries(mite_scenarios PUBLIC mite_sim mite_energy mite_robots mite_render mite_navigate mite_classify nlohmann_json::nlohmann_json ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
 
 # The CLI: main.cpp and cli.cpp, over mite_scenarios and the command modules.
 add_executable(mite main.cpp cli.cpp)
-target_link_libraries(mite PRIVATE mite_scenarios mite_classify CLI11::CLI11 ${OpenCV_LIBS})
+target_link_libraries(mite PRIVATE mite_scenarios mite_classify CLI11::CLI11 ${MITE_OPENCV_LIBS})
 # Command modules: each folder builds mite_<module> (over mite_scenarios) and registers its
 # subcommands in cli.cpp.
 foreach(module sweep learn keypoints)

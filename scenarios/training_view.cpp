@@ -8,9 +8,9 @@
 #include <sstream>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "render/image_codecs.hpp"
 #include "scenarios/output_files.hpp"
 #include "scenarios/progress.hpp"
 
@@ -138,7 +138,7 @@ std::string write_training_plot(const std::string& directory) {
               green, 1, cv::LINE_AA);
   const std::string path = (fs::path(directory) / "training.png").string();
   const std::string temp = temp_name_for(path) + ".png";
-  if (!cv::imwrite(temp, image)) throw std::runtime_error(path + ": cannot write");
+  if (!render::imwrite_file(temp, image)) throw std::runtime_error(path + ": cannot write");
   commit_file(temp, path);
   return path;
 }

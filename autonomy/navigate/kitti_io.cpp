@@ -1,6 +1,8 @@
 #include "autonomy/navigate/kitti_io.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+#include "render/image_codecs.hpp"
+
+#include <opencv2/imgcodecs.hpp>  // the cv::IMREAD_* flags only
 
 #include <algorithm>
 #include <cctype>
@@ -230,7 +232,7 @@ cv::Mat load_kitti_image(const KittiSequence& sequence, std::size_t index) {
                             std::to_string(sequence.image_files.size()) + " frames");
   }
   const fs::path& path = sequence.image_files[index];
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  cv::Mat image = render::imread_file(path.string(), cv::IMREAD_GRAYSCALE);
   if (image.empty()) fail(path, 0, "cannot read image (missing or not a PNG)");
   return image;
 }
@@ -247,7 +249,7 @@ void write_kitti_sequence(const fs::path& root, int sequence_id, const std::vect
   for (std::size_t i = 0; i < images.size(); ++i) {
     const fs::path file = image_dir / frame_name(i);
     if (images[i].empty() || images[i].type() != CV_8UC1) fail(file, 0, "refusing to write: not an 8-bit single-channel image");
-    if (!cv::imwrite(file.string(), images[i])) fail(file, 0, "cannot write image");
+    if (!render::imwrite_file(file.string(), images[i])) fail(file, 0, "cannot write image");
   }
   write_kitti_calibration(paths.sequence_directory / "calib.txt", calibration);
   std::vector<double> times;

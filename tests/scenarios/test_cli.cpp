@@ -109,6 +109,27 @@ TEST(Cli, RenderWritesTheNoisyAndTheCleanFrame) {
   EXPECT_EQ(read_text_file(dir + "/f.png"), read_text_file(dir + "/g.png"));
 }
 
+// OpenCV's imgcodecs (139 shared libraries) is loaded only when an image file is read or
+// written; the dynamic loader's own log (LD_DEBUG=files) says which libraries a process opened.
+TEST(Cli, ImageCodecsAreLoadedOnlyByCommandsThatTouchImageFiles) {
+  const auto opened_codecs = [](const mite::testing::ProcessResult& r) {
+    return r.err.find("libopencv_imgcodecs") != std::string::npos;
+  };
+  const auto version = run_process({"/usr/bin/env", "LD_DEBUG=files", MITE_BINARY, "--version"});
+  ASSERT_EQ(version.exit_code, 0) << version.err;
+  EXPECT_NE(version.err.find("libOSMesa"), std::string::npos) << "LD_DEBUG gave no library log";
+  EXPECT_FALSE(opened_codecs(version));
+  const std::string out = mite::testing::make_temp_dir("codecs");
+  const auto plain = run_process({"/usr/bin/env", "LD_DEBUG=files", MITE_BINARY, "run", kExamples + "/camera_rig.json", "--out", out + "/plain"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_FALSE(opened_codecs(plain));
+  const auto frames = run_process({"/usr/bin/env", "LD_DEBUG=files", MITE_BINARY, "run", kExamples + "/camera_rig.json", "--out",
+                                   out + "/frames", "--frames", "1"});
+  ASSERT_EQ(frames.exit_code, 0) << frames.err;
+  EXPECT_TRUE(opened_codecs(frames));
+  EXPECT_TRUE(std::filesystem::exists(out + "/frames/frames/rig/000000.png"));
+}
+
 TEST(Cli, RenderRefusesTimesPastTheEndAndScenariosWithoutACamera) {
   const std::string dir = mite::testing::make_temp_dir("render");
   const auto late = run_process({MITE_BINARY, "render", kExamples + "/camera_rig.json", "--at", "99", "--out", dir + "/f.png"});

@@ -14,6 +14,7 @@
 
 #include "autonomy/navigate/kitti_io.hpp"
 #include "render/image.hpp"
+#include "render/image_codecs.hpp"
 #include "sim/state_hash.hpp"
 
 #include "scenarios/load.hpp"
@@ -139,7 +140,7 @@ TEST(NavigationRun, KittiExportReadsBackAsTheRunSawIt) {
     const cv::Mat kitti = mite::navigate::load_kitti_image(sequence, static_cast<std::size_t>(i));
     char name[32];
     std::snprintf(name, sizeof name, "/frames/rig/%06d.png", i);
-    const cv::Mat frame = cv::imread(dir + name, cv::IMREAD_GRAYSCALE);
+    const cv::Mat frame = mite::render::imread_file(dir + name, cv::IMREAD_GRAYSCALE);
     ASSERT_FALSE(frame.empty());
     EXPECT_EQ(cv::norm(kitti, frame, cv::NORM_INF), 0.0) << i;
   }
