@@ -19,16 +19,25 @@ std::string resolve(const std::string& base_dir, const std::string& file) {
   return (p.is_absolute() ? p : std::filesystem::path(base_dir) / p).string();
 }
 
-// Dataset test splits, read once per process however many cards use them.
-const classify::ImageDataset& test_split(const std::string& name) {
+// The first images of a dataset's test split, read once per process and extended when a card
+// asks for an image beyond them; only the prefix a scenario uses is read (load_idx_prefix).
+struct TestImages {
+  classify::ImageDataset data;  // images [0, data.size())
+  std::int64_t declared = 0;    // images the split has
+};
+
+TestImages test_images(const std::string& name, std::int64_t index) {
   static std::mutex mutex;
-  static std::map<std::string, classify::ImageDataset> cache;
+  static std::map<std::string, TestImages> cache;
   std::lock_guard<std::mutex> lock(mutex);
   auto it = cache.find(name);
-  if (it == cache.end()) {
-    classify::DatasetChoice choice;
-    choice.name = name;
-    it = cache.emplace(name, classify::load_dataset(choice, /*train=*/false)).first;
+  const bool covered = it != cache.end() && (index < it->second.data.size() || index >= it->second.declared);
+  if (!covered) {
+    // Fashion-MNIST is the only choice the reader accepts; read a little past the index so
+    // that neighbouring cards do not each re-read the file.
+    const classify::DatasetPrefix prefix =
+        classify::load_fashion_mnist_prefix(classify::default_fashion_mnist_directory(), /*train=*/false, index + 64);
+    it = cache.insert_or_assign(name, TestImages{prefix.data, prefix.declared}).first;
   }
   return it->second;
 }
@@ -79,10 +88,11 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
       c.label = static_cast<int>(label);
     } else {
       try {
-        const classify::ImageDataset& d = test_split(dataset);
+        const TestImages images = test_images(dataset, index);
+        const classify::ImageDataset& d = images.data;
         if (index >= d.size()) {
-          problems.add(image.path() + "/index", "expected an integer in [0, " + std::to_string(d.size() - 1) + "], got " +
-                                                    std::to_string(index));
+          problems.add(image.path() + "/index", "expected an integer in [0, " + std::to_string(images.declared - 1) +
+                                                    "], got " + std::to_string(index));
         } else {
           c.image = std::make_shared<const render::Image>(dataset_image(d, index));
           c.label = label >= 0 ? static_cast<int>(label) : d.labels[static_cast<std::size_t>(index)];

@@ -48,6 +48,36 @@ std::vector<std::uint8_t> read_gzip(const std::string& path, const ReadLimits& l
   return out;
 }
 
+// At most `limit` bytes from the start of a file, inflated if it ends in ".gz".
+std::vector<std::uint8_t> read_prefix(const std::string& path, std::uint64_t limit) {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(limit));
+  std::uint64_t got = 0;
+  if (ends_with(path, ".gz")) {
+    gzFile gz = gzopen(path.c_str(), "rb");
+    if (!gz) throw std::runtime_error(path + ": cannot open");
+    while (got < limit) {
+      const auto want = static_cast<unsigned>(std::min<std::uint64_t>(limit - got, 1u << 20));
+      const int n = gzread(gz, out.data() + got, want);
+      if (n < 0) {
+        int code = 0;
+        const std::string message = gzerror(gz, &code);
+        gzclose(gz);
+        fail(path, got, "corrupt gzip stream (" + message + ")");
+      }
+      if (n == 0) break;
+      got += static_cast<std::uint64_t>(n);
+    }
+    gzclose(gz);
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(path + ": cannot open");
+    in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(limit));
+    got = static_cast<std::uint64_t>(in.gcount());
+  }
+  out.resize(static_cast<std::size_t>(got));
+  return out;
+}
+
 std::uint32_t big_endian_u32(const std::uint8_t* p) {
   return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
 }
@@ -94,9 +124,45 @@ IdxArray read_idx(const std::string& path, const ReadLimits& limits) {
   return parse_idx(read_file_bytes(path, limits), path);
 }
 
-ImageDataset load_idx_dataset(const std::string& images_path, const std::string& labels_path, std::int64_t classes) {
-  const IdxArray images = read_idx(images_path);
-  const IdxArray labels = read_idx(labels_path);
+namespace {
+
+// The header of an unsigned-byte IDX file and the first `records` records after it.
+IdxArray read_idx_prefix(const std::string& path, std::int64_t records) {
+  const std::vector<std::uint8_t> head = read_prefix(path, 4 + 4 * 4);
+  if (head.size() < 4) fail(path, 0, "IDX file of " + std::to_string(head.size()) + " bytes has no magic number");
+  const std::size_t rank = head[3];
+  if (head[0] != 0 || head[1] != 0 || head[2] != 0x08 || rank == 0 || rank > 4) {
+    return parse_idx(head, path);  // reports the bad magic, type or rank as a whole-file read would
+  }
+  const std::size_t header = 4 + 4 * rank;
+  if (head.size() < header) fail(path, head.size(), "truncated IDX header (" + std::to_string(rank) + " dimensions)");
+  std::uint64_t record = 1;
+  std::vector<std::int64_t> dims;
+  for (std::size_t d = 0; d < rank; ++d) {
+    const std::uint32_t extent = big_endian_u32(head.data() + 4 + 4 * d);
+    dims.push_back(extent);
+    // Bounded before it can overflow: each factor is < 2^32 and the product stays <= 2^30.
+    if (d > 0) {
+      record *= extent;
+      if (record > (1ull << 30)) fail(path, 4 + 4 * d, "records larger than 1 GiB");
+    }
+  }
+  const auto take = static_cast<std::uint64_t>(std::clamp<std::int64_t>(records, 0, dims[0]));
+  if (take > 0 && record > (1ull << 30) / take) fail(path, 4, "the prefix of " + std::to_string(take) + " records exceeds 1 GiB");
+  const std::uint64_t need = header + take * record;
+  std::vector<std::uint8_t> bytes = read_prefix(path, need);
+  if (bytes.size() < need) {
+    fail(path, bytes.size(), "truncated: " + std::to_string(take) + " records need " + std::to_string(need) + " bytes");
+  }
+  IdxArray array;
+  array.dims = dims;
+  array.values.assign(bytes.begin() + static_cast<std::ptrdiff_t>(header), bytes.end());
+  return array;
+}
+
+// Images and labels read from an IDX pair (whole or a prefix), checked against each other.
+ImageDataset assemble_idx(IdxArray images, IdxArray labels, const std::string& images_path, const std::string& labels_path,
+                          std::int64_t classes) {
   if (images.dims.size() != 3) throw std::runtime_error(images_path + ": expected [n, height, width] images");
   if (labels.dims.size() != 1) throw std::runtime_error(labels_path + ": expected [n] labels");
   if (images.dims[0] != labels.dims[0]) {
@@ -118,18 +184,45 @@ ImageDataset load_idx_dataset(const std::string& images_path, const std::string&
   return data;
 }
 
+// {train,t10k}-KIND-ubyte, or its .gz when the plain file is absent.
+std::string fashion_mnist_file(const std::string& directory, bool train, const std::string& kind) {
+  const std::string base = directory + "/" + (train ? "train" : "t10k") + "-" + kind + "-ubyte";
+  std::ifstream plain(base);
+  return plain ? base : base + ".gz";
+}
+
+const std::vector<std::string> kFashionMnistClasses = {"T-shirt/top", "Trouser", "Pullover", "Dress", "Coat",
+                                                       "Sandal",      "Shirt",   "Sneaker",  "Bag",   "Ankle boot"};
+
+}  // namespace
+
+ImageDataset load_idx_dataset(const std::string& images_path, const std::string& labels_path, std::int64_t classes) {
+  return assemble_idx(read_idx(images_path), read_idx(labels_path), images_path, labels_path, classes);
+}
+
+DatasetPrefix load_idx_prefix(const std::string& images_path, const std::string& labels_path, std::int64_t classes,
+                              std::int64_t count) {
+  IdxArray images = read_idx_prefix(images_path, count);
+  DatasetPrefix prefix;
+  prefix.declared = images.dims.empty() ? 0 : images.dims[0];
+  prefix.data = assemble_idx(std::move(images), read_idx_prefix(labels_path, count), images_path, labels_path, classes);
+  return prefix;
+}
+
 std::string default_fashion_mnist_directory() { return "/usr/share/datasets/fashion-mnist"; }
 
 ImageDataset load_fashion_mnist(const std::string& directory, bool train) {
-  const std::string prefix = directory + "/" + (train ? "train" : "t10k");
-  auto existing = [](const std::string& base) {
-    std::ifstream plain(base);
-    return plain ? base : base + ".gz";
-  };
-  ImageDataset data = load_idx_dataset(existing(prefix + "-images-idx3-ubyte"), existing(prefix + "-labels-idx1-ubyte"), 10);
-  data.class_names = {"T-shirt/top", "Trouser", "Pullover", "Dress", "Coat",
-                      "Sandal",      "Shirt",   "Sneaker",  "Bag",   "Ankle boot"};
+  ImageDataset data = load_idx_dataset(fashion_mnist_file(directory, train, "images-idx3"),
+                                       fashion_mnist_file(directory, train, "labels-idx1"), 10);
+  data.class_names = kFashionMnistClasses;
   return data;
+}
+
+DatasetPrefix load_fashion_mnist_prefix(const std::string& directory, bool train, std::int64_t count) {
+  DatasetPrefix prefix = load_idx_prefix(fashion_mnist_file(directory, train, "images-idx3"),
+                                         fashion_mnist_file(directory, train, "labels-idx1"), 10, count);
+  prefix.data.class_names = kFashionMnistClasses;
+  return prefix;
 }
 
 ImageDataset parse_cifar10(std::span<const std::uint8_t> bytes, const std::string& source) {

@@ -43,6 +43,19 @@ ImageDataset load_idx_dataset(const std::string& images_path, const std::string&
 // `directory` holds {train,t10k}-{images-idx3,labels-idx1}-ubyte[.gz] (Debian:
 // /usr/share/datasets/fashion-mnist).
 ImageDataset load_fashion_mnist(const std::string& directory, bool train);
+
+// The first min(count, n) images and labels of an IDX pair whose headers declare n images,
+// reading (or inflating) no more of either file than that: a scenario's cards show a handful of
+// test images, and inflating the whole 7.8 MB test split cost every run that has cards ~0.2 G
+// instructions. `declared` receives n. The prefix read is checked as load_idx_dataset checks a
+// whole file (sizes, labels in range); what lies beyond it is not read.
+struct DatasetPrefix {
+  ImageDataset data;
+  std::int64_t declared = 0;
+};
+DatasetPrefix load_idx_prefix(const std::string& images_path, const std::string& labels_path, std::int64_t classes,
+                              std::int64_t count);
+DatasetPrefix load_fashion_mnist_prefix(const std::string& directory, bool train, std::int64_t count);
 std::string default_fashion_mnist_directory();
 
 // CIFAR-10 binary: records of 1 label byte + 3072 pixel bytes (R, G, B planes of 32x32).

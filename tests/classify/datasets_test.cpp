@@ -137,6 +137,48 @@ TEST(Idx, LabelsAreCheckedAgainstTheImages) {
             std::string::npos);
 }
 
+// A prefix is the first images of the whole read, and reads no further: bytes past it may be
+// missing (a cut file) without error, bytes inside it may not.
+TEST(Idx, APrefixIsTheFirstImagesAndReadsNoFurther) {
+  TempDir dir;
+  const std::vector<std::uint8_t> pixels = ramp(10 * 2 * 3);
+  const std::vector<std::uint8_t> labels = {3, 1, 4, 1, 5, 9, 2, 6, 5, 3};
+  write_gz(dir.file("t10k-images-idx3-ubyte.gz"), idx_bytes({10, 2, 3}, pixels));
+  write(dir.file("t10k-labels-idx1-ubyte"), idx_bytes({10}, labels));
+  const ImageDataset whole = load_fashion_mnist(dir.file(""), false);
+  const DatasetPrefix first4 = load_fashion_mnist_prefix(dir.file(""), false, 4);
+  EXPECT_EQ(first4.declared, 10);
+  EXPECT_EQ(first4.data.size(), 4);
+  EXPECT_EQ(first4.data.height, 2);
+  EXPECT_EQ(first4.data.width, 3);
+  EXPECT_EQ(first4.data.pixels, std::vector<std::uint8_t>(whole.pixels.begin(), whole.pixels.begin() + 24));
+  EXPECT_EQ(first4.data.labels, (std::vector<std::uint8_t>{3, 1, 4, 1}));
+  EXPECT_EQ(first4.data.class_names, whole.class_names);
+  const DatasetPrefix all = load_fashion_mnist_prefix(dir.file(""), false, 50);  // more than there are
+  EXPECT_EQ(all.data.pixels, whole.pixels);
+  EXPECT_EQ(all.data.labels, whole.labels);
+
+  std::vector<std::uint8_t> cut_images = idx_bytes({10, 2, 3}, pixels);
+  cut_images.resize(16 + 5 * 6);  // five of ten images present
+  write(dir.file("cut-images"), cut_images);
+  write(dir.file("labels"), idx_bytes({10}, labels));
+  EXPECT_EQ(load_idx_prefix(dir.file("cut-images"), dir.file("labels"), 10, 5).data.size(), 5);
+  EXPECT_NE(error_of([&] { load_idx_prefix(dir.file("cut-images"), dir.file("labels"), 10, 6); }).find("byte 46: truncated"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { load_idx_dataset(dir.file("cut-images"), dir.file("labels"), 10); }).find("truncated"),
+            std::string::npos);
+  // A bad label inside the prefix is refused with its offset; one beyond it is not read.
+  std::vector<std::uint8_t> late_bad = labels;
+  late_bad[8] = 12;
+  write(dir.file("late-bad-labels"), idx_bytes({10}, late_bad));
+  EXPECT_EQ(load_idx_prefix(dir.file("cut-images"), dir.file("late-bad-labels"), 10, 5).data.labels.size(), 5u);
+  EXPECT_NE(error_of([&] { load_idx_prefix(dir.file("t10k-images-idx3-ubyte.gz"), dir.file("late-bad-labels"), 10, 10); })
+                .find("byte 16: label 12"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { load_idx_prefix(dir.file("labels"), dir.file("labels"), 10, 2); }).find("expected [n, height, width]"),
+            std::string::npos);
+}
+
 std::vector<std::uint8_t> cifar_records(int n) {
   std::vector<std::uint8_t> bytes;
   for (int i = 0; i < n; ++i) {
