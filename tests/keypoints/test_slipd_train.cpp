@@ -62,9 +62,11 @@ TEST(SlipdTrain, RenderedCorrespondencesGiveAnEightTapMaskThatLoadsInAScenarioAn
   const double random_mean = report["repeatability"]["random_mean"].get<double>();
   std::printf("held-out repeatability: learned %.3f, random mean %.3f (best %.3f)\n", learned, random_mean,
               report["repeatability"]["random_best"].get<double>());
-  // Measured, not asserted to favour the learned mask: on this world the paper's objective does
-  // not beat random 8-tap masks (docs/RESULTS.md). What must hold is that both were measured on
-  // enough visible keypoints, once per random mask.
+  // Measured, not asserted to favour the learned mask: with this short config (9 views, 12 + 6
+  // epochs) the learned mask repeats less than random 8-tap masks on average (measured 0.547 vs
+  // 0.629 in the textured-wall world of commit 43f5e7c); the shipped config's mask repeats more
+  // (0.700 vs 0.651, models/README.md). What must hold is that both were measured on enough
+  // visible keypoints, once per random mask.
   EXPECT_GE(learned, 0.0);
   EXPECT_LE(learned, 1.0);
   EXPECT_GT(random_mean, 0.0);
