@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <mutex>
 
 #include "autonomy/classify/datasets.hpp"
@@ -26,18 +27,21 @@ struct TestImages {
   std::int64_t declared = 0;    // images the split has
 };
 
-TestImages test_images(const std::string& name, std::int64_t index) {
+// Shared, not copied: a sweep's threads read cards at the same time, and a prefix may be
+// replaced by a longer one while another thread still uses the shorter.
+std::shared_ptr<const TestImages> test_images(const std::string& name, std::int64_t index) {
   static std::mutex mutex;
-  static std::map<std::string, TestImages> cache;
+  static std::map<std::string, std::shared_ptr<const TestImages>> cache;
   std::lock_guard<std::mutex> lock(mutex);
   auto it = cache.find(name);
-  const bool covered = it != cache.end() && (index < it->second.data.size() || index >= it->second.declared);
+  const bool covered = it != cache.end() && (index < it->second->data.size() || index >= it->second->declared);
   if (!covered) {
     // Fashion-MNIST is the only choice the reader accepts; read a little past the index so
     // that neighbouring cards do not each re-read the file.
-    const classify::DatasetPrefix prefix =
+    classify::DatasetPrefix prefix =
         classify::load_fashion_mnist_prefix(classify::default_fashion_mnist_directory(), /*train=*/false, index + 64);
-    it = cache.insert_or_assign(name, TestImages{prefix.data, prefix.declared}).first;
+    auto images = std::make_shared<const TestImages>(TestImages{std::move(prefix.data), prefix.declared});
+    it = cache.insert_or_assign(name, std::move(images)).first;
   }
   return it->second;
 }
@@ -88,10 +92,10 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
       c.label = static_cast<int>(label);
     } else {
       try {
-        const TestImages images = test_images(dataset, index);
-        const classify::ImageDataset& d = images.data;
+        const std::shared_ptr<const TestImages> images = test_images(dataset, index);
+        const classify::ImageDataset& d = images->data;
         if (index >= d.size()) {
-          problems.add(image.path() + "/index", "expected an integer in [0, " + std::to_string(images.declared - 1) +
+          problems.add(image.path() + "/index", "expected an integer in [0, " + std::to_string(images->declared - 1) +
                                                     "], got " + std::to_string(index));
         } else {
           c.image = std::make_shared<const render::Image>(dataset_image(d, index));
