@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scenarios/json_reader.hpp"
+#include "scenarios/output_files.hpp"
 #include "scenarios/read_cards.hpp"
 #include "scenarios/read_energy.hpp"
 #include "scenarios/read_render.hpp"
@@ -191,8 +192,7 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
   ScenarioConfig c;
   ObjectReader root(&doc, "", problems);
   c.name = root.string("name", "scenario");
-  if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos)
-    problems.add("/name", "expected a non-empty name without path separators, got " + describe_value(doc.value("name", Json())));
+  if (!usable_in_file_names(c.name)) problems.add("/name", file_name_problem(c.name));
   c.seed = root.unsigned_integer("seed", 0);
   c.duration = read_duration(root, "duration_s", 0.0, Range::left_open(0.0, 1e7), true);
 
@@ -236,8 +236,7 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
     RobotConfig robot;
     robot.kind = r.required_choice("kind", {"body", "walker", "quadrotor", "rig"});
     robot.name = r.string("name", "robot" + std::to_string(i));
-    if (robot.name.empty() || robot.name.find_first_of("/\\") != std::string::npos)
-      problems.add(r.path() + "/name", "expected a non-empty name without path separators, got \"" + robot.name + "\"");
+    if (!usable_in_file_names(robot.name)) problems.add(r.path() + "/name", file_name_problem(robot.name));
     const auto kind = robots::kind_from_name(robot.kind);  // nullopt for "body"
     const robots::DeviceParams devices = robots::default_devices(kind.value_or(robots::RobotKind::rig));
     if (robot.kind == "body") {

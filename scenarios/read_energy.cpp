@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "autonomy/navigate/slipd_mask_io.hpp"
+#include "scenarios/output_files.hpp"
 #include "scenarios/read_cards.hpp"
 
 namespace mite::scenarios {
@@ -71,6 +72,7 @@ std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<Camera
     TaskConfig c;
     c.kind = t.required_choice("kind", {"workload", "visual_odometry", "classify"});
     c.name = t.string("name", c.kind == "workload" ? "task" + std::to_string(i) : c.kind);
+    if (!usable_in_file_names(c.name)) problems.add(t.path() + "/name", file_name_problem(c.name));
     if (c.kind != "workload" && !camera)
       problems.add(t.path() + "/kind", c.kind + " needs a camera on the robot (/robots/N/camera)");
     if (c.kind == "visual_odometry") {
