@@ -339,32 +339,29 @@ def steps():
     return '\n'.join(step_directions(det, g) for det in ('fast', 'fast_dt', 'slipd') for g in (0, 20, 60))
 
 
-def diff_se():
-    """SLIPD+DT minus FAST+DT mean Euclidean in standard errors of the difference, per sigma."""
+def difference_in_se(sweep_of, first, second):
+    """Mean Euclidean of detector `second` minus `first`, in standard errors of the difference,
+    per sigma and trajectory; sweep_of(trajectory row) names each detector's sweep."""
     out = []
-    for t, fd, sl, _ in TRAJ:
-        a, b = sw(fd), sw(sl)
+    for row in TRAJ:
+        a, b = sw(sweep_of(row, first)), sw(sweep_of(row, second))
         v = []
         for g in SIGMAS:
-            d = b.m(E, sigma=g, det='slipd') - a.m(E, sigma=g, det='fast_dt')
-            se = math.hypot(b.se(E, sigma=g, det='slipd'), a.se(E, sigma=g, det='fast_dt'))
+            d = b.m(E, sigma=g, det=second) - a.m(E, sigma=g, det=first)
+            se = math.hypot(b.se(E, sigma=g, det=second), a.se(E, sigma=g, det=first))
             v.append(f'{d / se:+.1f}')
-        out.append(f'{t:6s} ' + ' '.join(f'{x:>5s}' for x in v))
+        out.append(f'{row[0]:6s} ' + ' '.join(f'{x:>5s}' for x in v))
     return 'sigma  ' + ' '.join(f'{g:5d}' for g in SIGMAS) + '\n' + '\n'.join(out)
+
+
+def diff_se():
+    """SLIPD+DT minus FAST+DT mean Euclidean in standard errors of the difference, per sigma."""
+    return difference_in_se(lambda row, det: row[2] if det == 'slipd' else row[1], 'fast_dt', 'slipd')
 
 
 def fast_vs_dt_se():
     """FAST minus FAST+DT mean Euclidean in standard errors of the difference, per sigma."""
-    out = []
-    for t, fd, _, _ in TRAJ:
-        a = sw(fd)
-        v = []
-        for g in SIGMAS:
-            d = a.m(E, sigma=g, det='fast') - a.m(E, sigma=g, det='fast_dt')
-            se = math.hypot(a.se(E, sigma=g, det='fast'), a.se(E, sigma=g, det='fast_dt'))
-            v.append(f'{d / se:+.1f}')
-        out.append(f'{t:6s} ' + ' '.join(f'{x:>5s}' for x in v))
-    return 'sigma  ' + ' '.join(f'{g:5d}' for g in SIGMAS) + '\n' + '\n'.join(out)
+    return difference_in_se(lambda row, det: row[1], 'fast_dt', 'fast')
 
 
 ALL = ['summary', 'medium_static', 'medium_redetect', 'medium_dynamic', 'medium_detectors', 'medium_slipd_every_sigma',
