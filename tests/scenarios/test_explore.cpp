@@ -29,6 +29,19 @@ TEST(Explore, AShortenedMissionReportsConsistentSections) {
       const double total = robot["energy"]["total_j"].get<double>();
       EXPECT_NEAR(by_category, total, 1e-12 * (1 + total));
       EXPECT_NEAR(by_component, total, 1e-12 * (1 + total));
+      // The robot's sensors are on the bill: the camera per pixel read, the IMU (the MPU-9250's
+      // 8 mW) for every second the robot was alive.
+      const auto component = [&](const std::string& name) {
+        for (const auto& c : robot["energy"]["components"])
+          if (c["component"] == name) return c;
+        return json();
+      };
+      const json camera = component("camera"), imu = component("imu");
+      ASSERT_FALSE(camera.is_null()) << scenario << ": no camera in " << robot["energy"].dump();
+      ASSERT_FALSE(imu.is_null()) << scenario << ": no IMU in " << robot["energy"].dump();
+      EXPECT_EQ(camera["category"], "sensing");
+      EXPECT_EQ(imu["category"], "sensing");
+      EXPECT_NEAR(imu["joules"].get<double>(), 0.008 * 3.0, 1e-12);
       // Navigation: one estimate per camera frame, in the report and in the CSV.
       const auto frames = robot["camera"]["frames"].get<std::int64_t>();
       ASSERT_EQ(robot["navigation"].size(), 1u);
@@ -47,6 +60,10 @@ TEST(Explore, AShortenedMissionReportsConsistentSections) {
       for (const auto& t : robot["tasks"]) {
         EXPECT_GT(t["energy_j"]["onboard"].get<double>(), 0.0) << t["name"];
         EXPECT_GT(t["energy_j"]["offload"].get<double>(), 0.0) << t["name"];
+      }
+      // Offloading goes over the radio to the base station, and the robot pays for the bits.
+      if (std::string(scenario) == "explore_offload.json") {
+        EXPECT_GT(robot["energy"]["by_category"]["radio"].get<double>(), 0.0);
       }
     }
     EXPECT_TRUE(std::filesystem::exists(out + "/report.html"));
