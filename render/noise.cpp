@@ -1,6 +1,8 @@
 #include "render/noise.hpp"
 
 #include <algorithm>
+#include <array>
+#include <span>
 #include <cmath>
 #include <stdexcept>
 
@@ -11,6 +13,19 @@ namespace {
 std::uint8_t quantise(double value) {
   const double rounded = std::floor(value + 0.5);
   return static_cast<std::uint8_t>(std::clamp(rounded, 0.0, 255.0));
+}
+
+// Calls visit(i, draws) for pixels i = 0 .. count-1, where draws points at the pixel's
+// draws_per_pixel standard normals, drawn from `stream` in pixel order, in chunks.
+template <typename Visit>
+void with_normals_per_pixel(std::size_t count, std::size_t draws_per_pixel, sim::RandomStream& stream, Visit visit) {
+  constexpr std::size_t kChunk = 512;
+  std::array<double, 2 * kChunk> draws;
+  for (std::size_t start = 0; start < count; start += kChunk) {
+    const std::size_t n = std::min(kChunk, count - start);
+    stream.fill_normal(std::span<double>(draws.data(), n * draws_per_pixel));
+    for (std::size_t k = 0; k < n; ++k) visit(start + k, draws.data() + k * draws_per_pixel);
+  }
 }
 
 void check_grey(const Image& image) {
@@ -86,14 +101,17 @@ void apply_noise(Image& image, const NoiseParams& params, NoiseState& state,
                                 ? step_random_walk(state.walk, params.random_walk, stream)
                                 : params.gaussian_sigma;
   const bool use_shot = params.electrons_per_level > 0.0;
-  if (!use_pattern && !use_shot && read_sigma == 0.0) return;
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+  const bool use_read = read_sigma > 0.0;
+  if (!use_pattern && !use_shot && !use_read) return;
+  // Per pixel, in this order: shot noise's draw, then read noise's.
+  const std::size_t draws_per_pixel = (use_shot ? 1 : 0) + (use_read ? 1 : 0);
+  with_normals_per_pixel(image.pixels.size(), draws_per_pixel, stream, [&](std::size_t i, const double* draw) {
     double value = image.pixels[i];
     if (use_pattern) value = value * state.pattern.gain[i] + state.pattern.offset[i];
-    if (use_shot) value += std::sqrt(std::max(value, 0.0) / params.electrons_per_level) * stream.normal();
-    if (read_sigma > 0.0) value += read_sigma * stream.normal();
+    if (use_shot) value += std::sqrt(std::max(value, 0.0) / params.electrons_per_level) * *draw++;
+    if (use_read) value += read_sigma * *draw;
     image.pixels[i] = quantise(value);
-  }
+  });
 }
 
 void add_gaussian_noise(Image& image, double sigma, sim::RandomStream& stream) {
@@ -101,7 +119,9 @@ void add_gaussian_noise(Image& image, double sigma, sim::RandomStream& stream) {
   if (!(sigma >= 0.0 && std::isfinite(sigma)))
     throw std::invalid_argument("noise: gaussian_sigma: expected a number >= 0, got " +
                                 format_number(sigma));
-  for (auto& pixel : image.pixels) pixel = quantise(pixel + sigma * stream.normal());
+  with_normals_per_pixel(image.pixels.size(), 1, stream, [&](std::size_t i, const double* draw) {
+    image.pixels[i] = quantise(image.pixels[i] + sigma * *draw);
+  });
 }
 
 }  // namespace mite::render

@@ -71,11 +71,8 @@ std::int64_t RandomStream::uniform_int(std::int64_t lo, std::int64_t hi) {
   return static_cast<std::int64_t>(static_cast<std::uint64_t>(lo) + uniform_index(span + 1));
 }
 
-double RandomStream::normal() {
-  if (has_spare_normal_) {
-    has_spare_normal_ = false;
-    return spare_normal_;
-  }
+// One accepted pair of the polar method: (u, v) * factor are two independent standard normals.
+inline void RandomStream::polar_pair(double& first, double& second) {
   double u, v, s;
   do {
     u = 2.0 * uniform01() - 1.0;
@@ -83,9 +80,29 @@ double RandomStream::normal() {
     s = u * u + v * v;
   } while (s >= 1.0 || s == 0.0);
   const double factor = std::sqrt(-2.0 * std::log(s) / s);
-  spare_normal_ = v * factor;
+  first = u * factor;
+  second = v * factor;
+}
+
+double RandomStream::normal() {
+  if (has_spare_normal_) {
+    has_spare_normal_ = false;
+    return spare_normal_;
+  }
+  double first;
+  polar_pair(first, spare_normal_);
   has_spare_normal_ = true;
-  return u * factor;
+  return first;
+}
+
+void RandomStream::fill_normal(std::span<double> out) {
+  std::size_t i = 0;
+  if (has_spare_normal_ && i < out.size()) {
+    out[i++] = spare_normal_;
+    has_spare_normal_ = false;
+  }
+  for (; i + 1 < out.size(); i += 2) polar_pair(out[i], out[i + 1]);
+  if (i < out.size()) out[i] = normal();  // an odd count leaves the pair's second as the spare
 }
 
 bool RandomStream::bernoulli(double p) { return uniform01() < p; }

@@ -32,11 +32,16 @@ class RandomStream {
   // Standard normal by the Marsaglia polar method (uses only sqrt and log).
   double normal();
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
+  // The next out.size() standard normals into `out`: the very values, in the same order, that
+  // as many calls of normal() would return (a camera draws one per pixel; this is its fast path).
+  void fill_normal(std::span<double> out);
   bool bernoulli(double p);
   // Index i drawn with probability weights[i] / sum(weights); weights >= 0, sum > 0.
   std::size_t discrete(std::span<const double> weights);
 
  private:
+  void polar_pair(double& first, double& second);
+
   std::uint64_t s_[4];
   bool has_spare_normal_ = false;
   double spare_normal_ = 0.0;

@@ -106,3 +106,22 @@ TEST(RandomStream, BernoulliRate) {
   for (int i = 0; i < 100000; ++i) hits += r.bernoulli(0.2);
   EXPECT_NEAR(hits, 20000, 500);
 }
+
+TEST(RandomStream, FillNormalGivesWhatAsManyNormalCallsWould) {
+  // Whatever the count and whether a spare normal is waiting, a fill is the same sequence as
+  // one-at-a-time draws, and leaves the stream where they would (the draws after it agree too).
+  for (const bool spare_waiting : {false, true}) {
+    for (const std::size_t count : {0u, 1u, 2u, 3u, 8u, 513u, 1024u}) {
+      RandomStream one(11, "robot/0/camera/noise"), bulk(11, "robot/0/camera/noise");
+      if (spare_waiting) {
+        one.normal();
+        bulk.normal();
+      }
+      std::vector<double> filled(count);
+      bulk.fill_normal(filled);
+      for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(filled[i], one.normal()) << "count " << count << ", draw " << i;
+      for (int i = 0; i < 5; ++i) ASSERT_EQ(bulk.normal(), one.normal()) << "count " << count << ", after the fill";
+      ASSERT_EQ(bulk.next_u64(), one.next_u64());
+    }
+  }
+}
