@@ -40,12 +40,15 @@ Eigen::Quaterniond attitude_from_thrust_direction(const Eigen::Vector3d& thrust_
 
 ThrustAndAttitude position_hold(const FlightControllerParams& params, FlightControllerMemory& memory,
                                 const FlightState& state, const Eigen::Vector3d& target_m, double yaw_rad,
-                                double mass_kg, double gravity_m_s2, double dt_s) {
+                                double mass_kg, double gravity_m_s2, double dt_s,
+                                const Eigen::Vector3d& target_velocity_m_s,
+                                const Eigen::Vector3d& target_acceleration_m_s2) {
   const PidGains* gains[3] = {&params.position.x, &params.position.y, &params.position.z};
   Eigen::Vector3d acceleration;
   for (int i = 0; i < 3; ++i) {
     const double error = target_m[i] - state.position[i];
-    const double raw = pid_output(*gains[i], memory.position[i], error, -state.velocity[i], dt_s);
+    const double error_rate = target_velocity_m_s[i] - state.velocity[i];
+    const double raw = target_acceleration_m_s2[i] + pid_output(*gains[i], memory.position[i], error, error_rate, dt_s);
     acceleration[i] = std::clamp(raw, -params.max_acceleration_m_s2, params.max_acceleration_m_s2);
   }
   Eigen::Vector3d thrust_direction = acceleration + Eigen::Vector3d(0.0, 0.0, gravity_m_s2);

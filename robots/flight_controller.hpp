@@ -58,10 +58,15 @@ struct ThrustAndAttitude {
 // must not be zero) with heading `yaw_rad`.
 Eigen::Quaterniond attitude_from_thrust_direction(const Eigen::Vector3d& thrust_direction, double yaw_rad);
 
-// Position hold: the collective thrust and attitude that drive the vehicle to `target` at rest.
+// Position control: the collective thrust and attitude that drive the vehicle to `target_m`,
+// which moves at `target_velocity_m_s` with `target_acceleration_m_s2` (both zero: hold it at
+// rest). The derivative term acts on the velocity error and the target's acceleration is fed
+// forward, so a moving target is followed instead of chased from behind.
 ThrustAndAttitude position_hold(const FlightControllerParams& params, FlightControllerMemory& memory,
                                 const FlightState& state, const Eigen::Vector3d& target_m, double yaw_rad,
-                                double mass_kg, double gravity_m_s2, double dt_s);
+                                double mass_kg, double gravity_m_s2, double dt_s,
+                                const Eigen::Vector3d& target_velocity_m_s = Eigen::Vector3d::Zero(),
+                                const Eigen::Vector3d& target_acceleration_m_s2 = Eigen::Vector3d::Zero());
 
 // Body-rate setpoint from the attitude error e_R = vee(Rd^T R - R^T Rd) / 2, clamped.
 Eigen::Vector3d attitude_to_rates(const FlightControllerParams& params, FlightControllerMemory& memory,

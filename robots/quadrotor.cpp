@@ -68,6 +68,8 @@ void Quadrotor::command(const FlightCommand& command) {
   } else if (const auto* p = std::get_if<PositionCommand>(&command)) {
     if (!p->position_m.allFinite() || !std::isfinite(p->yaw_rad))
       throw sim::NumericDivergence(who + "position command is not finite");
+  } else if (const auto* path = std::get_if<PathCommand>(&command)) {
+    throw_on_problems(path->path.validate(), who + "path command");
   }
   command_ = command;
 }
@@ -82,7 +84,7 @@ FlightState Quadrotor::flight_state() const {
   return f;
 }
 
-void Quadrotor::apply_controls(sim::Time) {
+void Quadrotor::apply_controls(sim::Time now) {
   if (disabled_) return;
   const QuadrotorAirframe& a = params_.airframe;
   const double dt_s = sim::to_seconds(world_.params().dt);
@@ -104,9 +106,22 @@ void Quadrotor::apply_controls(sim::Time) {
       rates = attitude_to_rates(c, memory_, state, target, dt_s);
       thrust = at->thrust_n;
     } else {
-      const auto& p = std::get<PositionCommand>(command_);
-      const ThrustAndAttitude ta = position_hold(c, memory_, state, p.position_m, p.yaw_rad, a.mass_kg,
-                                                 -world_.params().gravity.z(), dt_s);
+      Eigen::Vector3d target = Eigen::Vector3d::Zero(), target_velocity = Eigen::Vector3d::Zero(),
+                      target_acceleration = Eigen::Vector3d::Zero();
+      double yaw = 0.0;
+      if (const auto* p = std::get_if<PositionCommand>(&command_)) {
+        target = p->position_m;
+        yaw = p->yaw_rad;
+      } else {
+        const PathSample s = path_at(std::get<PathCommand>(command_).path, now);
+        target = s.position_m;
+        target_velocity = s.velocity_m_s;
+        target_acceleration = s.acceleration_m_s2;
+        const Eigen::Vector3d forward = s.orientation * Eigen::Vector3d::UnitX();
+        yaw = std::atan2(forward.y(), forward.x());
+      }
+      const ThrustAndAttitude ta = position_hold(c, memory_, state, target, yaw, a.mass_kg, -world_.params().gravity.z(), dt_s,
+                                                 target_velocity, target_acceleration);
       rates = attitude_to_rates(c, memory_, state, ta.attitude, dt_s);
       thrust = ta.thrust_n;
     }

@@ -16,6 +16,7 @@
 #include "robots/flight_controller.hpp"
 #include "robots/problems.hpp"
 #include "robots/quadrotor_airframe.hpp"
+#include "robots/waypoint_path.hpp"
 #include "sim/world.hpp"
 
 namespace mite::robots {
@@ -48,7 +49,13 @@ struct PositionCommand {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
 };
-using FlightCommand = std::variant<MotorCommand, RateCommand, AttitudeCommand, PositionCommand>;
+// Fly a scripted path: at each step the position controller is given the path's position,
+// velocity, acceleration and heading (yaw; the path's pitch and roll are ignored: a quadrotor tilts to
+// accelerate) at that time, so the vehicle follows it with its own dynamics and lag.
+struct PathCommand {
+  WaypointPath path;
+};
+using FlightCommand = std::variant<MotorCommand, RateCommand, AttitudeCommand, PositionCommand, PathCommand>;
 
 struct QuadrotorState {
   sim::BodyState body;

@@ -26,10 +26,11 @@ Eigen::Quaterniond orientation_of(double yaw, double pitch, double roll) {
          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
 }
 
-PathSample sample_from(const Values& v, const Values& rate) {
+PathSample sample_from(const Values& v, const Values& rate, const Values& second = Values::Zero()) {
   PathSample s;
   s.position_m = v.head<3>();
   s.velocity_m_s = rate.head<3>();
+  s.acceleration_m_s2 = second.head<3>();
   const double yaw = v[3], pitch = v[4], roll = v[5];
   s.orientation = orientation_of(yaw, pitch, roll);
   // Each Euler rate turns about its axis as it lies after the rotations before it.
@@ -76,7 +77,8 @@ PathSample path_at(const WaypointPath& path, sim::Time t) {
   const double s2 = s * s, s3 = s2 * s;
   const Values value = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
   const Values rate = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * m1) / h;
-  return sample_from(value, rate);
+  const Values second = ((12 * s - 6) * p0 + (6 * s - 4) * m0 + (-12 * s + 6) * p1 + (6 * s - 2) * m1) / (h * h);
+  return sample_from(value, rate, second);
 }
 
 }  // namespace mite::robots

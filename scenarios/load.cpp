@@ -260,7 +260,10 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
     } else {
       robot.rig = read_rig(r, robot.name, problems);
     }
-    robot.prices = read_prices(r.object("prices"), problems);
+    // The drive train's efficiency is the kind's (docs/ROBOTS.md); a plain body keeps energy/'s neutral 1.
+    energy::CostModel kind_prices;
+    if (robot.kind != "body") kind_prices.actuator_efficiency = devices.actuator_efficiency;
+    robot.prices = read_prices(r.object("prices"), problems, kind_prices);
     if (robot.kind == "body" || r.has("battery")) robot.battery = read_battery(r.object("battery"), problems);
     else robot.battery = energy::BatteryParams{devices.battery.capacity_j};
     robot.processor = read_processor(r.object("processor"),

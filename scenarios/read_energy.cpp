@@ -19,9 +19,9 @@ constexpr double kRobotMacsPerSecond = 100e6;
 
 }  // namespace
 
-energy::CostModel read_prices(ObjectReader o, Problems& problems) {
+energy::CostModel read_prices(ObjectReader o, Problems& problems, const energy::CostModel& defaults) {
   const std::size_t before = problems.messages.size();
-  energy::CostModel m;
+  energy::CostModel m = defaults;
   const Range nn = Range::non_negative();
   m.mac_fp32_pj = o.number("mac_fp32_pj", m.mac_fp32_pj, nn);
   m.mac_int8_pj = o.number("mac_int8_pj", m.mac_int8_pj, nn);

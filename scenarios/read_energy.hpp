@@ -13,7 +13,8 @@
 
 namespace mite::scenarios {
 
-energy::CostModel read_prices(ObjectReader prices, Problems& problems);
+// `defaults`: the values of keys not given (a robot kind's actuator efficiency, else energy/'s).
+energy::CostModel read_prices(ObjectReader prices, Problems& problems, const energy::CostModel& defaults = {});
 std::optional<energy::BatteryParams> read_battery(ObjectReader battery, Problems& problems);
 // A robot's processor when the scenario gives none (an assumption, see docs/SCENARIOS.md).
 energy::ProcessorParams default_robot_processor();

@@ -36,6 +36,28 @@ robots::AxisGains read_axis_gains(ObjectReader o, const robots::AxisGains& fallb
   return a;
 }
 
+// `parent`/waypoints: timed waypoints {t_s, position_m, yaw_deg, pitch_deg, roll_deg}, at least one.
+robots::WaypointPath read_waypoint_path(ObjectReader& parent, Problems& problems) {
+  robots::WaypointPath path;
+  ArrayReader waypoints = parent.array("waypoints", 100000);
+  if (parent.present() && waypoints.size() == 0)
+    problems.add(parent.path() + "/waypoints", "expected at least one waypoint {t_s, position_m, yaw_deg}");
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    ObjectReader w = waypoints.object(i);
+    robots::Waypoint wp;
+    wp.time = sim::from_seconds(w.number("t_s", 0.0, Range::closed(0.0, 1e7)));
+    wp.position_m = w.vector3("position_m", wp.position_m, Range::closed(-1e6, 1e6));
+    wp.yaw_rad = w.number("yaw_deg", 0.0, Range::closed(-36000.0, 36000.0)) * kDeg;
+    wp.pitch_rad = w.number("pitch_deg", 0.0, Range::closed(-90.0, 90.0)) * kDeg;
+    wp.roll_rad = w.number("roll_deg", 0.0, Range::closed(-180.0, 180.0)) * kDeg;
+    if (!path.waypoints.empty() && wp.time <= path.waypoints.back().time)
+      problems.add(w.path() + "/t_s", "expected a time after the previous waypoint's");
+    w.finish();
+    path.waypoints.push_back(wp);
+  }
+  return path;
+}
+
 }  // namespace
 
 robots::WalkerParams read_walker(ObjectReader& robot, const std::string& name, Problems& problems) {
@@ -122,7 +144,7 @@ QuadrotorConfig read_quadrotor(ObjectReader& robot, const std::string& name, Pro
   add_field_problems(problems, robot.path(), before, p.validate());
 
   ObjectReader cmd = robot.object("command");
-  const std::string mode = cmd.choice("mode", "position", {"position", "attitude", "rates", "motors"});
+  const std::string mode = cmd.choice("mode", "position", {"position", "attitude", "rates", "motors", "waypoints"});
   const double yaw = cmd.number("yaw_deg", p.start_yaw_rad / kDeg, Range::closed(-360.0, 360.0)) * kDeg;
   const double thrust = cmd.number("thrust_n", f.mass_kg * 9.81, Range::closed(0.0, 1e3));
   if (mode == "position") {
@@ -130,6 +152,11 @@ QuadrotorConfig read_quadrotor(ObjectReader& robot, const std::string& name, Pro
   } else if (mode == "attitude") {
     q.command = robots::AttitudeCommand{cmd.number("roll_deg", 0.0, Range::closed(-90.0, 90.0)) * kDeg,
                                         cmd.number("pitch_deg", 0.0, Range::closed(-90.0, 90.0)) * kDeg, yaw, thrust};
+  } else if (mode == "waypoints") {
+    const std::size_t before_path = problems.messages.size();
+    robots::PathCommand path{read_waypoint_path(cmd, problems)};
+    add_field_problems(problems, cmd.path(), before_path, path.path.validate());
+    q.command = path;
   } else if (mode == "rates") {
     q.command = robots::RateCommand{cmd.vector3("body_rates_rad_s", Eigen::Vector3d::Zero(), Range::closed(-100.0, 100.0)), thrust};
   } else {
@@ -147,22 +174,7 @@ robots::RigParams read_rig(ObjectReader& robot, const std::string& name, Problem
   robots::RigParams r;
   r.name = name;
   r.body_size_m = robot.vector3("body_size_m", r.body_size_m);
-  ArrayReader waypoints = robot.array("waypoints", 100000);
-  if (robot.present() && waypoints.size() == 0)
-    problems.add(robot.path() + "/waypoints", "expected at least one waypoint {t_s, position_m, yaw_deg}");
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    ObjectReader w = waypoints.object(i);
-    robots::Waypoint wp;
-    wp.time = sim::from_seconds(w.number("t_s", 0.0, Range::closed(0.0, 1e7)));
-    wp.position_m = w.vector3("position_m", wp.position_m, Range::closed(-1e6, 1e6));
-    wp.yaw_rad = w.number("yaw_deg", 0.0, Range::closed(-36000.0, 36000.0)) * kDeg;
-    wp.pitch_rad = w.number("pitch_deg", 0.0, Range::closed(-90.0, 90.0)) * kDeg;
-    wp.roll_rad = w.number("roll_deg", 0.0, Range::closed(-180.0, 180.0)) * kDeg;
-    if (!r.path.waypoints.empty() && wp.time <= r.path.waypoints.back().time)
-      problems.add(w.path() + "/t_s", "expected a time after the previous waypoint's");
-    w.finish();
-    r.path.waypoints.push_back(wp);
-  }
+  r.path = read_waypoint_path(robot, problems);
   add_field_problems(problems, robot.path(), before, r.validate());
   return r;
 }

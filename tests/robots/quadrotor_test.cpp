@@ -185,5 +185,69 @@ TEST(Quadrotor, ValidationNamesTheField) {
   EXPECT_THROW(quad.command(PositionCommand{{0.0, 0.0, nan}, 0.0}), sim::NumericDivergence);
 }
 
+
+// A path like the explore mission's legs: 0.5 m/s at most, with a turn of the heading.
+WaypointPath test_path() {
+  WaypointPath path;
+  path.waypoints = {{0, {0.0, 0.0, 0.3}, 0.0},
+                    {2 * sim::kSecond, {0.8, 0.3, 0.3}, 0.5},
+                    {4 * sim::kSecond, {1.2, 1.0, 0.4}, 1.5},
+                    {6 * sim::kSecond, {0.6, 1.4, 0.3}, 3.0}};
+  return path;
+}
+
+TEST(Quadrotor, PathCommandFollowsTheScriptedPathWithTheControllersLag) {
+  QuadrotorParams p;
+  p.start_position_m = Eigen::Vector3d(0.0, 0.0, 0.3);
+  sim::World world{sim::WorldParams{}};
+  Quadrotor quad(world, p);
+  const WaypointPath path = test_path();
+  quad.command(PathCommand{path});
+  double max_error = 0.0, max_yaw_error = 0.0;
+  while (world.time() < 8 * sim::kSecond) {
+    quad.apply_controls(world.time());
+    world.step();
+    quad.after_step();
+    const sim::BodyState s = quad.state().body;
+    const PathSample want = path_at(path, world.time());
+    max_error = std::max(max_error, (s.pose.position - want.position_m).norm());
+    const Eigen::Vector3d forward = s.pose.orientation * Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d want_forward = want.orientation * Eigen::Vector3d::UnitX();
+    const double yaw_error = std::remainder(std::atan2(forward.y(), forward.x()) - std::atan2(want_forward.y(), want_forward.x()), 2 * M_PI);
+    max_yaw_error = std::max(max_yaw_error, std::abs(yaw_error));
+  }
+  std::printf("path: max position error %.4g m, max yaw error %.4g rad, final error %.4g m\n", max_error, max_yaw_error,
+              (quad.state().body.pose.position - path.waypoints.back().position_m).norm());
+  EXPECT_LT(max_error, 0.05);      // it flies the path, with a few centimetres of lag
+  EXPECT_GT(max_error, 1e-4);      // and by its own dynamics: it is not placed on the path
+  // Heading follows the path's yaw (across the +-pi wrap at the end) through the attitude
+  // loop, which has no rate feed-forward: 0.25 rad behind at the path's 0.75 rad/s.
+  EXPECT_LT(max_yaw_error, 0.3);
+  EXPECT_LT((quad.state().body.pose.position - path.waypoints.back().position_m).norm(), 0.01);  // at rest at the end
+
+  // Holding a position is the special case of a still target: the velocity feed-forward leaves it as it was.
+  const HoverRun a = hover(perturbed(), 2 * sim::kSecond, sim::kSecond);
+  WaypointPath still;
+  still.waypoints = {{0, perturbed().start_position_m, 0.0}};
+  sim::World w2{sim::WorldParams{}};
+  Quadrotor held(w2, perturbed());
+  held.command(PathCommand{still});
+  while (w2.time() < 2 * sim::kSecond) {
+    held.apply_controls(w2.time());
+    w2.step();
+    held.after_step();
+  }
+  EXPECT_EQ((held.state().body.pose.position - perturbed().start_position_m).norm(), a.final_position_error_m);
+}
+
+TEST(Quadrotor, PathCommandMustBeAValidPath) {
+  sim::World world{sim::WorldParams{}};
+  Quadrotor quad(world, QuadrotorParams{});
+  EXPECT_THROW(quad.command(PathCommand{}), std::invalid_argument);  // no waypoint
+  WaypointPath backwards = test_path();
+  backwards.waypoints[2].time = backwards.waypoints[1].time;
+  EXPECT_THROW(quad.command(PathCommand{backwards}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mite::robots

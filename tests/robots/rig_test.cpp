@@ -37,9 +37,11 @@ TEST(WaypointPath, StartsAndStopsAtRestAndHoldsOutside) {
   const WaypointPath path = square_turn();
   EXPECT_EQ(path_at(path, 0).velocity_m_s.norm(), 0.0);
   EXPECT_EQ(path_at(path, 4 * sim::kSecond).velocity_m_s.norm(), 0.0);
+  EXPECT_GT(path_at(path, 1).acceleration_m_s2.norm(), 0.1);  // a spline starts from rest by accelerating
   const PathSample after = path_at(path, 10 * sim::kSecond);
   EXPECT_EQ(after.position_m, path.waypoints.back().position_m);
   EXPECT_EQ(after.angular_velocity_rad_s.norm(), 0.0);
+  EXPECT_EQ(after.acceleration_m_s2.norm(), 0.0);
 }
 
 TEST(WaypointPath, VelocitiesAreTheDerivativesOfThePose) {
@@ -50,6 +52,8 @@ TEST(WaypointPath, VelocitiesAreTheDerivativesOfThePose) {
     const PathSample a = path_at(path, t - h), b = path_at(path, t + h);
     const Eigen::Vector3d v = (b.position_m - a.position_m) / sim::to_seconds(2 * h);
     EXPECT_LT((v - s.velocity_m_s).norm(), 1e-6);
+    const Eigen::Vector3d acceleration = (b.velocity_m_s - a.velocity_m_s) / sim::to_seconds(2 * h);
+    EXPECT_LT((acceleration - s.acceleration_m_s2).norm(), 1e-5);
     // World angular velocity from the rotation between the two neighbours.
     const Eigen::AngleAxisd turn(b.orientation * a.orientation.conjugate());
     const Eigen::Vector3d w = turn.axis() * turn.angle() / sim::to_seconds(2 * h);

@@ -1,4 +1,5 @@
-// The exploration mission, shortened: every section of the report is there and consistent.
+// The exploration mission, shortened (on the rig, offloaded, and flown by a quadrotor): every
+// section of the report is there and consistent.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +13,7 @@ using mite::testing::run_process;
 using nlohmann::json;
 
 TEST(Explore, AShortenedMissionReportsConsistentSections) {
-  for (const char* scenario : {"explore.json", "explore_offload.json"}) {
+  for (const char* scenario : {"explore.json", "explore_offload.json", "explore_quadrotor.json"}) {
     const std::string out = mite::testing::make_temp_dir("explore") + "/out";
     const auto r = run_process({MITE_BINARY, "run", std::string(MITE_SOURCE_DIR) + "/scenarios/examples/" + scenario, "--out", out,
                                 "--set", "/duration_s=3"});
@@ -64,6 +65,13 @@ TEST(Explore, AShortenedMissionReportsConsistentSections) {
       // Offloading goes over the radio to the base station, and the robot pays for the bits.
       if (std::string(scenario) == "explore_offload.json") {
         EXPECT_GT(robot["energy"]["by_category"]["radio"].get<double>(), 0.0);
+      }
+      // The quadrotor flies the mission on its rotors: their work, at the Crazyflie's drive-train
+      // efficiency (0.13), is most of its bill (about 8 W in hover).
+      if (std::string(scenario) == "explore_quadrotor.json") {
+        EXPECT_EQ(robot["kind"], "quadrotor");
+        EXPECT_GT(robot["energy"]["by_category"]["actuation"].get<double>(), 0.9 * total);
+        EXPECT_NEAR(robot["energy"]["by_category"]["actuation"].get<double>() / 3.0, 8.0, 1.0);
       }
     }
     EXPECT_TRUE(std::filesystem::exists(out + "/report.html"));

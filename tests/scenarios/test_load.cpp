@@ -114,6 +114,7 @@ TEST(Docs, EveryScenarioKeyIsDocumented) {
            R"({"kind": "quadrotor", "command": {"mode": "attitude"}})",
            R"({"kind": "quadrotor", "command": {"mode": "rates"}})",
            R"({"kind": "quadrotor", "command": {"mode": "motors"}})",
+           R"({"kind": "quadrotor", "command": {"mode": "waypoints", "waypoints": [{"t_s": 0}]}})",
            R"({"kind": "rig", "waypoints": [{"t_s": 0, "position_m": [0, 0, 0.1]}]})",
            R"({"kind": "walker", "gait": {"legs": [{}, {}, {}, {}]}})",
            R"({"kind": "body", "tasks": [{"kind": "workload", "period_s": 1}]})"}) {
