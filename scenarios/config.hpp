@@ -26,10 +26,15 @@
 
 namespace mite::scenarios {
 
-// Visual odometry on the robot's camera frames (autonomy/navigate), scaled by the distance the
-// camera really moved between frames (the classic KITTI monocular set-up).
+// Where visual odometry's translation scale comes from: the distance the camera really moved
+// between frames (the classic KITTI monocular set-up), or the robot's own IMU, dead-reckoned
+// from the robot's true state at the first frame (autonomy/navigate/inertial_odometry.hpp).
+enum class ScaleSource { truth, imu };
+
+// Visual odometry on the robot's camera frames (autonomy/navigate).
 struct VisualOdometryConfig {
   navigate::VoParams params;  // camera intrinsics are the robot camera's
+  ScaleSource scale_source = ScaleSource::truth;
 };
 
 // A classifier on the robot's camera frames: whenever a card fills enough of the view, the crop

@@ -277,6 +277,10 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
     robot.imu = read_imu(r.object("imu"), robot.kind == "walker" || robot.kind == "quadrotor", problems);
     robot.camera = read_camera(r.object("camera"), devices.camera, problems);
     robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, base_dir, problems);
+    for (std::size_t t = 0; t < robot.tasks.size(); ++t)
+      if (robot.tasks[t].visual_odometry && robot.tasks[t].visual_odometry->scale_source == ScaleSource::imu && !robot.imu)
+        problems.add(r.path() + "/tasks/" + std::to_string(t) + "/scale_source",
+                     "\"imu\" needs the robot's IMU, and this robot has none (set " + r.path() + "/imu/enabled to true)");
     r.finish();
     c.robots.push_back(robot);
   }

@@ -19,6 +19,7 @@
 #include "scenarios/output_files.hpp"
 #include "autonomy/classify/frame_classifier.hpp"
 #include "autonomy/classify/train_job.hpp"
+#include "autonomy/navigate/inertial_odometry.hpp"
 #include "autonomy/navigate/trajectory_metrics.hpp"
 #include "render/camera.hpp"
 #include "render/context.hpp"
@@ -69,6 +70,10 @@ struct VoRun {
   Eigen::Isometry3d first_world_from_optical = Eigen::Isometry3d::Identity();
   std::int64_t pose_updates = 0, tracked = 0, detected = 0, redetections = 0;
   navigate::VoStepWork work;  // summed over the frames, for the report's per-frame counts
+  // Scale source "imu": dead reckoning from the robot's IMU, started at the first frame.
+  std::optional<navigate::InertialState> inertial;
+  Eigen::Vector3d inertial_camera_position = Eigen::Vector3d::Zero();  // at the previous frame
+  std::uint64_t inertial_samples_charged = 0;
 };
 
 // A classify task's run state: the network, and what it answered against the label pass.
@@ -234,6 +239,8 @@ void observe_imu(RunState& run, RobotRun& robot) {
   const auto& f = sample->specific_force_m_s2;
   const auto& w = sample->angular_rate_rad_s;
   run.trace.record(sample->time, robot.config->name, "imu", {f.x(), f.y(), f.z(), w.x(), w.y(), w.z()});
+  for (auto& vo : robot.visual_odometry)
+    if (vo.inertial) navigate::propagate(*vo.inertial, navigate::InertialSample{sample->time, f, w}, run.config->physics.gravity);
 }
 
 void reschedule_depletion(RunState& run, RobotRun& robot);
@@ -255,8 +262,23 @@ void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const E
   const Eigen::Isometry3d world_from_optical = world_from_camera * Eigen::Isometry3d(render::body_from_optical());
   if (vo.truth.empty()) vo.first_world_from_optical = world_from_optical;
   const navigate::Pose truth = vo.first_world_from_optical.inverse() * world_from_optical;
-  // Scale from the distance the camera really moved (the classic KITTI monocular set-up).
-  const double scale = vo.truth.empty() ? 0.0 : (truth.translation() - vo.truth.back().translation()).norm();
+  // Scale from the distance the camera really moved (the classic KITTI monocular set-up), or
+  // from the distance the robot's IMU says it moved, dead-reckoned from its state at the first frame.
+  double scale = vo.truth.empty() ? 0.0 : (truth.translation() - vo.truth.back().translation()).norm();
+  std::uint64_t inertial_samples = 0;
+  if (vo.config->visual_odometry->scale_source == ScaleSource::imu) {
+    if (!vo.inertial) {
+      const sim::BodyState body = run.world->body_state(robot.body);
+      vo.inertial = navigate::InertialState{run.scheduler.now(), body.pose.orientation, body.linear_velocity, body.pose.position, 0};
+    }
+    const Eigen::Vector3d camera =
+        robots::world_from_camera(sim::Pose{vo.inertial->position_m, vo.inertial->world_from_body}, robot.config->camera->mount)
+            .translation();
+    scale = vo.truth.empty() ? 0.0 : (camera - vo.inertial_camera_position).norm();
+    vo.inertial_camera_position = camera;
+    inertial_samples = vo.inertial->samples - vo.inertial_samples_charged;
+    vo.inertial_samples_charged = vo.inertial->samples;
+  }
   const cv::Mat image(robot.frame.height, robot.frame.width, CV_8UC1, robot.frame.pixels.data());
   const navigate::VoStepResult step = navigate::vo_step(vo.state, image.clone(), scale, vo.config->visual_odometry->params);
   check_vo_pose(step.pose, robot.config->name, vo.config->name, run.scheduler.now());
@@ -271,6 +293,7 @@ void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const E
 
   energy::TaskWork work;
   work.compute = vo_compute_work(step.work);
+  work.compute.macs_fp32 += static_cast<std::int64_t>(inertial_samples * navigate::kInertialMacsPerSample);
   work.input_bits = static_cast<std::int64_t>(robot.frame.pixels.size()) * 8;  // the frame goes up
   work.output_bits = 12 * 32;                                                    // a 3x4 float pose comes back
   const std::string source = robot.config->name + "/" + vo.config->name;

@@ -9,6 +9,7 @@ add_library(mite_navigate
   keypoint_detector.cpp
   relative_pose.cpp
   visual_odometry.cpp
+  inertial_odometry.cpp
   trajectory.cpp
   trajectory_metrics.cpp
   kitti_io.cpp

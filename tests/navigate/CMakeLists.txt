@@ -12,4 +12,5 @@ mite_add_test(navigate_tests
     trajectory_metrics_test.cpp
     kitti_io_test.cpp
     view_correspondences_test.cpp
+    inertial_odometry_test.cpp
   LIBS mite_navigate_testing mite_navigate)

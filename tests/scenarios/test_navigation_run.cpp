@@ -77,6 +77,46 @@ TEST(NavigationRun, OffloadingSendsEveryFrame) {
   EXPECT_EQ(report["robots"][0]["navigation"][0]["errors"], onboard["robots"][0]["navigation"][0]["errors"]);
 }
 
+// The translation scale from the robot's own IMU, dead-reckoned from its state at the first
+// frame, instead of the camera's true motion.
+TEST(NavigationRun, ScaleFromTheRobotsImu) {
+  const std::vector<std::string> with_imu = {"/robots/0/imu/enabled=true"};
+  auto sets = [&](std::vector<std::string> more) {
+    more.insert(more.begin(), with_imu.begin(), with_imu.end());
+    return more;
+  };
+  const auto [truth_scaled, d0] = run_vo(with_imu);
+  const auto [imu_scaled, d1] = run_vo(sets({"/robots/0/tasks/0/scale_source=\"imu\""}));
+  const auto [ideal_imu, d2] = run_vo(sets({"/robots/0/tasks/0/scale_source=\"imu\"", "/robots/0/imu/accel_noise_density_m_s2_rt_hz=0",
+                                            "/robots/0/imu/gyro_noise_density_rad_s_rt_hz=0", "/robots/0/imu/accel_bias_walk_m_s3_rt_hz=0",
+                                            "/robots/0/imu/gyro_bias_walk_rad_s2_rt_hz=0"}));
+  const json& t = truth_scaled["robots"][0]["navigation"][0];
+  const json& i = imu_scaled["robots"][0]["navigation"][0];
+  const json& ideal = ideal_imu["robots"][0]["navigation"][0];
+  // The IMU was used: the estimates differ from the truth-scaled one ...
+  EXPECT_NE(i["errors"], t["errors"]);
+  EXPECT_NE(ideal["errors"], t["errors"]);
+  // ... and over this 4 s path they are as good: the similarity alignment's scale stays near 1
+  // (measured ATE 0.015 m truth-scaled, 0.016 m with the datasheet IMU).
+  for (const json* nav : {&i, &ideal}) {
+    EXPECT_LT((*nav)["ate"]["rmse_m"].get<double>(), 0.05);
+    EXPECT_NEAR((*nav)["ate"]["scale"].get<double>(), t["ate"]["scale"].get<double>(), 0.05);
+  }
+  // Dead reckoning is charged to the VO task: 52 MACs per IMU sample after the first frame.
+  auto vo_macs = [](const json& report) {
+    for (const auto& c : report["robots"][0]["energy"]["components"])
+      if (c["component"] == "vo" && c["unit"] == "mac_fp32") return c["count"].get<std::int64_t>();
+    return std::int64_t{-1};
+  };
+  const std::int64_t extra = vo_macs(imu_scaled) - vo_macs(truth_scaled);
+  EXPECT_EQ(extra % 52, 0);
+  EXPECT_NEAR(static_cast<double>(extra / 52), 4.0 * 500.0, 2.0);  // 500 Hz over the 4 s between first and last frame
+  // Without an IMU the source is refused, naming the key.
+  const auto r = mite::testing::run_process({MITE_BINARY, "validate", kExample, "--set", "/robots/0/tasks/0/scale_source=\"imu\""});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/robots/0/tasks/0/scale_source: \"imu\" needs the robot's IMU"), std::string::npos) << r.err;
+}
+
 TEST(NavigationRun, BadVisualOdometryInputIsRefusedWithItsPath) {
   const std::pair<const char*, const char*> cases[] = {
       {"/robots/0/tasks/0/detector=\"harris\"", "/robots/0/tasks/0/detector: expected one of \"fast\", \"fast_dt\", \"slipd\""},
