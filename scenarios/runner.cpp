@@ -504,6 +504,7 @@ json navigation_json(const RobotRun& robot) {
     const double length = path_length(vo.truth);
     json row = {{"task", vo.config->name},
                 {"detector", navigate::to_string(vo.config->visual_odometry->params.detector.kind)},
+                {"scale_source", vo.config->visual_odometry->scale_source == ScaleSource::imu ? "imu" : "truth"},
                 {"frames", frames},
                 {"pose_updates", vo.pose_updates},
                 {"redetections", vo.redetections},

@@ -93,6 +93,8 @@ TEST(NavigationRun, ScaleFromTheRobotsImu) {
   const json& t = truth_scaled["robots"][0]["navigation"][0];
   const json& i = imu_scaled["robots"][0]["navigation"][0];
   const json& ideal = ideal_imu["robots"][0]["navigation"][0];
+  EXPECT_EQ(t["scale_source"], "truth");
+  EXPECT_EQ(i["scale_source"], "imu");
   // The IMU was used: the estimates differ from the truth-scaled one ...
   EXPECT_NE(i["errors"], t["errors"]);
   EXPECT_NE(ideal["errors"], t["errors"]);
