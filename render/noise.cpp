@@ -10,9 +10,13 @@ namespace mite::render {
 
 namespace {
 
+// Rounds half up and clamps to [0, 255]: floor(value + 0.5), clamped, for every finite value.
+// Truncation is floor for the non-negative sums left after the two tests, and needs no libm call.
 std::uint8_t quantise(double value) {
-  const double rounded = std::floor(value + 0.5);
-  return static_cast<std::uint8_t>(std::clamp(rounded, 0.0, 255.0));
+  const double shifted = value + 0.5;
+  if (!(shifted >= 0.0)) return 0;
+  if (shifted >= 255.0) return 255;
+  return static_cast<std::uint8_t>(static_cast<int>(shifted));
 }
 
 // Calls visit(i, draws) for pixels i = 0 .. count-1, where draws points at the pixel's
