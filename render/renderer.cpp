@@ -363,19 +363,23 @@ void render_labels(const Scene& scene, const CameraParams& camera,
   out.height = height;
   out.object_id.resize(pixel_count);
   out.class_id.resize(pixel_count);
+  // Neighbouring pixels mostly show the same primitive: decode a code once per run of equal codes.
+  std::uint32_t run_code = 0;
+  std::uint32_t run_object = 0;
+  std::uint32_t run_class = 0;
   for (std::size_t i = 0; i < pixel_count; ++i) {
     const std::uint8_t* p = rgba + 4 * i;
     const std::uint32_t code = p[0] | (static_cast<std::uint32_t>(p[1]) << 8) |
                                (static_cast<std::uint32_t>(p[2]) << 16);
-    if (code == 0) {
-      out.object_id[i] = 0;
-      out.class_id[i] = 0;
-      continue;
+    if (code != run_code) {
+      if (code > scene.primitives.size())
+        throw std::logic_error("render_labels: the label buffer holds an id no primitive has");
+      run_code = code;
+      run_object = code == 0 ? 0 : scene.primitives[code - 1].object_id;
+      run_class = code == 0 ? 0 : scene.primitives[code - 1].class_id;
     }
-    if (code > scene.primitives.size())
-      throw std::logic_error("render_labels: the label buffer holds an id no primitive has");
-    out.object_id[i] = scene.primitives[code - 1].object_id;
-    out.class_id[i] = scene.primitives[code - 1].class_id;
+    out.object_id[i] = run_object;
+    out.class_id[i] = run_class;
   }
 
   if (!with_depth) {
