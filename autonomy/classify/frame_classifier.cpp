@@ -79,7 +79,11 @@ FrameClassification classify_frame(Classifier& classifier, const FrameView& fram
   for (std::int64_t i = 1; i < logits.numel(); ++i) peak = std::max(peak, static_cast<double>(logits[i]));
   for (std::int64_t i = 0; i < logits.numel(); ++i) sum += std::exp(logits[i] - peak);
   for (std::int64_t i = 0; i < logits.numel(); ++i) result.probabilities.push_back(static_cast<float>(std::exp(logits[i] - peak) / sum));
-  result.network = nn::count_model(*classifier.model, input.shape());
+  if (classifier.counted_shape != input.shape()) {
+    classifier.counted = nn::count_model(*classifier.model, input.shape());
+    classifier.counted_shape = input.shape();
+  }
+  result.network = classifier.counted;
   const Region r = clip(frame, crop);
   result.pixels_read = static_cast<std::int64_t>(r.x1 - r.x0) * (r.y1 - r.y0) * frame.channels;
   result.resample_adds = result.pixels_read + input.numel();

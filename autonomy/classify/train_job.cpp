@@ -345,6 +345,7 @@ void quantize_classifier(Classifier& classifier, const ImageDataset& calibration
     batches.push_back(make_batch(calibration, indices, classifier.preprocess));
   }
   nn::quantize_int8(*classifier.model, batches);
+  classifier.counted_shape.clear();
 }
 
 nlohmann::json evaluate_int8(const std::string& weights_path, const DatasetChoice& dataset,

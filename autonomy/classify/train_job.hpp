@@ -5,11 +5,13 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "autonomy/classify/models.hpp"
 #include "autonomy/classify/trainer.hpp"
+#include "autonomy/nn/op_counts.hpp"
 
 namespace mite::classify {
 
@@ -55,6 +57,11 @@ struct Classifier {
   std::unique_ptr<nn::Sequential> model;
   nlohmann::json metadata;
   std::int64_t content_size = 0;  // the training images' size inside the padded input (0 = all)
+  // classify_frame's op counts for the last input shape it saw. They depend only on the layers
+  // and the shape, and counting them again cost a fifth of the network's own forward pass.
+  // Whatever changes `model` clears it (quantize_classifier does).
+  std::vector<std::int64_t> counted_shape;
+  nn::ModelCounts counted;
 };
 // Reads weights written by run_train_job (the spec comes from the file's metadata).
 Classifier load_classifier(const std::string& weights_path);
