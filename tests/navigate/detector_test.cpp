@@ -55,6 +55,65 @@ TEST(FastWork, CandidatesMatchOpenCvWithoutSuppression) {
   }
 }
 
+// The counting rule written out step by step: the staged tests, then a walk over the circle
+// and its first 8 pixels again that stops where 9 contiguous pixels of the polarity end.
+DetectorWork walked_fast_work(const cv::Mat& image, int threshold) {
+  static const int circle[16][2] = {{0, 3}, {1, 3}, {2, 2}, {3, 1}, {3, 0}, {3, -1}, {2, -2}, {1, -3},
+                                    {0, -3}, {-1, -3}, {-2, -2}, {-3, -1}, {-3, 0}, {-3, 1}, {-2, 2}, {-1, 3}};
+  DetectorWork work;
+  for (int y = 3; y < image.rows - 3; ++y) {
+    for (int x = 3; x < image.cols - 3; ++x) {
+      const int v = image.at<unsigned char>(y, x);
+      auto polarity_of = [&](int k) {
+        const int d = image.at<unsigned char>(y + circle[k % 16][1], x + circle[k % 16][0]) - v;
+        return d < -threshold ? 1 : (d > threshold ? 2 : 0);
+      };
+      ++work.pixels_tested;
+      work.comparisons += 2;
+      int d = polarity_of(0) | polarity_of(8);
+      if (d == 0) continue;
+      d &= (polarity_of(2) | polarity_of(10)) & (polarity_of(4) | polarity_of(12)) & (polarity_of(6) | polarity_of(14));
+      work.comparisons += 6;
+      if (d == 0) continue;
+      d &= (polarity_of(1) | polarity_of(9)) & (polarity_of(3) | polarity_of(11)) & (polarity_of(5) | polarity_of(13)) &
+           (polarity_of(7) | polarity_of(15));
+      work.comparisons += 8;
+      bool corner = false;
+      for (int polarity = 1; polarity <= 2 && !corner; ++polarity) {
+        if ((d & polarity) == 0) continue;
+        int run = 0;
+        for (int k = 0; k < 24 && !corner; ++k) {
+          ++work.comparisons;
+          run = (polarity_of(k) & polarity) ? run + 1 : 0;
+          corner = run >= 9;
+        }
+      }
+      if (corner) ++work.candidates;
+    }
+  }
+  return work;
+}
+
+TEST(FastWork, CountsEveryStepOfTheWalkedRule) {
+  const SyntheticRoom room;
+  const cv::Size size(96, 80);
+  sim::RandomStream noise(11, "test/noise");
+  const cv::Mat clean = room.render(testing::pose_from_yaw(-0.4, {0.1, 0.2, 1.0}), testing::test_camera(size), size);
+  cv::Mat random_pixels(40, 50, CV_8UC1);
+  for (int i = 0; i < random_pixels.rows * random_pixels.cols; ++i)
+    random_pixels.data[i] = static_cast<unsigned char>(noise.uniform_int(0, 255));
+  for (const cv::Mat& image : {clean, testing::add_gaussian_noise(clean, 25.0, noise), random_pixels}) {
+    for (int threshold : {0, 3, 10, 30, 60}) {
+      const DetectorWork expected = walked_fast_work(image, threshold);
+      const DetectorWork work = count_fast_work(image, threshold, false);
+      EXPECT_EQ(work.pixels_tested, expected.pixels_tested);
+      EXPECT_EQ(work.comparisons, expected.comparisons) << "threshold " << threshold;
+      EXPECT_EQ(work.candidates, expected.candidates) << "threshold " << threshold;
+      EXPECT_GT(expected.candidates, 0u) << "threshold " << threshold;
+    }
+  }
+}
+
 TEST(FastDetector, MatchesOpenCvAndValidates) {
   const SyntheticRoom room;
   const cv::Size size(128, 128);
