@@ -24,6 +24,10 @@
 #include "sim/time.hpp"
 #include "sim/world.hpp"
 
+namespace mite::classify {
+struct Classifier;
+}
+
 namespace mite::scenarios {
 
 // Where visual odometry's translation scale comes from: the distance the camera really moved
@@ -42,6 +46,10 @@ struct VisualOdometryConfig {
 struct ClassifyConfig {
   std::string weights_path;      // weights.safetensors written by `mite train`
   std::int64_t min_pixels = 64;  // a card smaller than this in the frame is not classified
+  // The network, loaded once when the scenario is read: every task that names the same file
+  // shares it (a run only reads it: inference keeps nothing in the layers, and classify_frame's
+  // memo of the op counts is the same for every robot).
+  std::shared_ptr<classify::Classifier> classifier;
 };
 
 // An offloadable task. `workload` is generic periodic work (MACs, bits) that exercises the

@@ -231,6 +231,7 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
   world.finish();
 
   ArrayReader robots = root.array("robots", kMaxRobots);
+  LoadedClassifiers classifiers;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     ObjectReader r = robots.object(i);
     RobotConfig robot;
@@ -276,7 +277,7 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
                                     robot.radio.payload_bits_per_packet, robot.radio.latency};
     robot.imu = read_imu(r.object("imu"), robot.kind == "walker" || robot.kind == "quadrotor", problems);
     robot.camera = read_camera(r.object("camera"), devices.camera, problems);
-    robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, base_dir, problems);
+    robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, base_dir, classifiers, problems);
     for (std::size_t t = 0; t < robot.tasks.size(); ++t)
       if (robot.tasks[t].visual_odometry && robot.tasks[t].visual_odometry->scale_source == ScaleSource::imu && !robot.imu)
         problems.add(r.path() + "/tasks/" + std::to_string(t) + "/scale_source",

@@ -111,15 +111,22 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
   return out;
 }
 
-ClassifyConfig read_classify(ObjectReader& t, const std::string& base_dir, Problems& problems) {
+ClassifyConfig read_classify(ObjectReader& t, const std::string& base_dir, LoadedClassifiers& loaded,
+                             Problems& problems) {
   ClassifyConfig c;
   c.weights_path = resolve(base_dir, t.string("weights", ""));
   if (!t.has("weights")) {
     problems.add(t.path() + "/weights", "missing: the classify task needs trained weights (weights.safetensors from mite train)");
+  } else if (const auto refused = loaded.refused.find(c.weights_path); refused != loaded.refused.end()) {
+    problems.add(t.path() + "/weights", refused->second);
+  } else if (const auto known = loaded.by_path.find(c.weights_path); known != loaded.by_path.end()) {
+    c.classifier = known->second;
   } else {
-    try {
-      classify::load_classifier(c.weights_path);  // refused now, not in the middle of the run
+    try {  // refused now, not in the middle of the run
+      c.classifier = std::make_shared<classify::Classifier>(classify::load_classifier(c.weights_path));
+      loaded.by_path.emplace(c.weights_path, c.classifier);
     } catch (const std::exception& e) {
+      loaded.refused.emplace(c.weights_path, e.what());
       problems.add(t.path() + "/weights", e.what());
     }
   }

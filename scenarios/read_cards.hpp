@@ -1,11 +1,23 @@
 #pragma once
 // Scenario keys of classification cards (/world/cards) and of classify tasks.
+#include <map>
+#include <memory>
+#include <string>
+
 #include "scenarios/config.hpp"
 #include "scenarios/json_reader.hpp"
 
 namespace mite::scenarios {
 
 std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_dir, Problems& problems);
-ClassifyConfig read_classify(ObjectReader& task, const std::string& base_dir, Problems& problems);
+
+// The classifier weights one scenario has read, by file: each file is loaded (or refused) once,
+// however many robots' tasks name it.
+struct LoadedClassifiers {
+  std::map<std::string, std::shared_ptr<classify::Classifier>> by_path;
+  std::map<std::string, std::string> refused;  // path -> why
+};
+ClassifyConfig read_classify(ObjectReader& task, const std::string& base_dir, LoadedClassifiers& loaded,
+                             Problems& problems);
 
 }  // namespace mite::scenarios

@@ -65,7 +65,7 @@ energy::ProcessorParams read_processor(ObjectReader o, const energy::ProcessorPa
 }
 
 std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, const std::string& base_dir,
-                                   Problems& problems) {
+                                   LoadedClassifiers& loaded, Problems& problems) {
   std::vector<TaskConfig> out;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     ObjectReader t = tasks.object(i);
@@ -78,7 +78,7 @@ std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<Camera
     if (c.kind == "visual_odometry") {
       c.visual_odometry = read_visual_odometry(t, camera, base_dir, problems);
     } else if (c.kind == "classify") {
-      c.classify = read_classify(t, base_dir, problems);
+      c.classify = read_classify(t, base_dir, loaded, problems);
     } else {
       c.period = sim::from_seconds(t.required_number("period_s", Range::left_open(1e-6, 1e6)));
       c.phase = sim::from_seconds(t.number("phase_s", 0.0, Range::closed(0.0, 1e6)));

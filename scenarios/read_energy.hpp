@@ -9,6 +9,7 @@
 #include "energy/cost_model.hpp"
 #include "energy/placement.hpp"
 #include "scenarios/config.hpp"
+#include "scenarios/read_cards.hpp"
 #include "scenarios/json_reader.hpp"
 
 namespace mite::scenarios {
@@ -21,8 +22,9 @@ energy::ProcessorParams default_robot_processor();
 energy::ProcessorParams read_processor(ObjectReader processor, const energy::ProcessorParams& fallback, Problems& problems);
 // `camera` is the robot's camera, if any (frame-driven tasks need one); `base_dir` resolves
 // relative file names (SLIPD masks).
+// `loaded`: the classifier weights the scenario has read so far (read_cards.hpp).
 std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, const std::string& base_dir,
-                                   Problems& problems);
+                                   LoadedClassifiers& loaded, Problems& problems);
 // `shared_channel` receives /base_station/channel/shared.
 energy::BaseStation read_base_station(ObjectReader base, bool& shared_channel, Problems& problems);
 // The keys of a `visual_odometry` task (in the task object `task`).

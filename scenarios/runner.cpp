@@ -80,7 +80,7 @@ struct VoRun {
 struct ClassifyRun {
   const TaskConfig* config = nullptr;
   std::size_t task = 0;  // index of its PlacementTask in RobotRun::tasks
-  classify::Classifier classifier;
+  std::shared_ptr<classify::Classifier> classifier;  // shared with every task naming the same weights
   std::vector<std::vector<std::int64_t>> confusion;  // [true label][predicted label]
   std::int64_t frames_with_card = 0, correct = 0;
   energy::ComputeWork last_work;
@@ -193,8 +193,9 @@ void start_tasks(RunState& run, RobotRun& robot) {
       ClassifyRun c;
       c.config = task_config;
       c.task = i;
-      c.classifier = classify::load_classifier(task_config->classify->weights_path);
-      const auto classes = static_cast<std::size_t>(c.classifier.spec.classes);
+      c.classifier = task_config->classify->classifier;
+      if (!c.classifier) throw std::logic_error("run_scenario: a classify task's weights were not loaded with the scenario");
+      const auto classes = static_cast<std::size_t>(c.classifier->spec.classes);
       c.confusion.assign(classes, std::vector<std::int64_t>(classes, 0));
       robot.classifiers.push_back(std::move(c));
       continue;
@@ -340,7 +341,7 @@ void run_classify_step(RunState& run, RobotRun& robot, ClassifyRun& task) {
       }
   const classify::FrameView view{robot.frame.pixels, robot.frame.width, robot.frame.height, robot.frame.channels};
   const classify::FrameCrop crop{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
-  const classify::FrameClassification answer = classify::classify_frame(task.classifier, view, crop);
+  const classify::FrameClassification answer = classify::classify_frame(*task.classifier, view, crop);
   check_classifier_output(answer, robot.config->name, task.config->name, run.scheduler.now());
   const int truth = static_cast<int>(card->class_id) - 1;
   ++task.frames_with_card;

@@ -77,6 +77,34 @@ TEST(Load, MissingFileAndDirectoryAreRefusedByName) {
   EXPECT_THROW(load_scenario_file(::testing::TempDir()), InputError);
 }
 
+TEST(Load, TasksNamingTheSameWeightsShareOneLoadedNetwork) {
+  const auto c = load_scenario_file(std::string(MITE_SOURCE_DIR) + "/scenarios/examples/explore_swarm.json");
+  std::set<const void*> networks;
+  std::size_t tasks = 0;
+  for (const auto& robot : c.robots)
+    for (const auto& task : robot.tasks)
+      if (task.classify) {
+        ++tasks;
+        ASSERT_NE(task.classify->classifier, nullptr);
+        networks.insert(task.classify->classifier.get());
+      }
+  EXPECT_EQ(tasks, c.robots.size());
+  EXPECT_EQ(networks.size(), 1u);
+}
+
+TEST(Load, WeightsThatCannotBeReadAreRefusedForEveryTaskNamingThem) {
+  const std::string robot =
+      R"({"kind": "body", "camera": {"width": 32, "height": 32}, "tasks": [{"kind": "classify", "weights": "/nonexistent/w.safetensors"}]})";
+  try {
+    load_scenario_text(R"({"duration_s": 1, "robots": [)" + robot + ", " + robot + "]}", "t.json");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/robots/0/tasks/0/weights"), std::string::npos) << what;
+    EXPECT_NE(what.find("/robots/1/tasks/0/weights"), std::string::npos) << what;
+  }
+}
+
 TEST(JsonReader, DidYouMeanFindsCloseKeysOnly) {
   EXPECT_EQ(did_you_mean("duraton_s", {"name", "duration_s", "seed"}).value_or(""), "duration_s");
   EXPECT_EQ(did_you_mean("gravity", {"gravity_m_s2", "dt_s"}).value_or(""), "");
