@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <stdexcept>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace mite::navigate {
 
@@ -51,42 +56,84 @@ DetectorWork count_fast_work(const cv::Mat& image, int threshold, bool nonmax_su
 
   std::uint64_t comparisons = 0;
   std::uint64_t candidates = 0;
-  for (int y = 3; y < image.rows - 3; ++y) {
-    const unsigned char* row = image.ptr<unsigned char>(y);
-    for (int x = 3; x < image.cols - 3; ++x) {
-      const unsigned char* p = row + x;
-      const int v = p[0];
-      const unsigned char* tab = table.data() + 255 - v;
-      comparisons += 2;
-      int d = tab[p[offset[0]]] | tab[p[offset[8]]];
-      if (d == 0) continue;
-      for (std::size_t i = 0; i < stage2.size(); i += 2) {
-        d &= tab[p[offset[stage2[i]]]] | tab[p[offset[stage2[i + 1]]]];
-      }
-      comparisons += 6;
-      if (d == 0) continue;
-      for (std::size_t i = 0; i < stage3.size(); i += 2) {
-        d &= tab[p[offset[stage3[i]]]] | tab[p[offset[stage3[i + 1]]]];
-      }
-      comparisons += 8;
-      bool corner = false;
-      for (int polarity = 1; polarity <= 2 && !corner; ++polarity) {
-        if ((d & polarity) == 0) continue;
-        int run = 0;
-        for (std::size_t k = 0; k < offset.size(); ++k) {
-          ++comparisons;
-          if (tab[p[offset[k]]] & polarity) {
-            if (++run >= kArc) {
-              corner = true;
-              break;
-            }
-          } else {
-            run = 0;
-          }
+  // The arc scan of a pixel whose staged tests left the polarities d (1 darker, 2 brighter).
+  auto scan_arc = [&](const unsigned char* p, const unsigned char* tab, int d) {
+    for (int polarity = 1; polarity <= 2; ++polarity) {
+      if ((d & polarity) == 0) continue;
+      int run = 0;
+      for (std::size_t k = 0; k < offset.size(); ++k) {
+        ++comparisons;
+        if (tab[p[offset[k]]] & polarity) {
+          if (++run >= kArc) return true;
+        } else {
+          run = 0;
         }
       }
-      if (corner) ++candidates;
     }
+    return false;
+  };
+  auto count_pixel = [&](const unsigned char* p) {
+    const unsigned char* tab = table.data() + 255 - p[0];
+    comparisons += 2;
+    int d = tab[p[offset[0]]] | tab[p[offset[8]]];
+    if (d == 0) return;
+    for (std::size_t i = 0; i < stage2.size(); i += 2) d &= tab[p[offset[stage2[i]]]] | tab[p[offset[stage2[i + 1]]]];
+    comparisons += 6;
+    if (d == 0) return;
+    for (std::size_t i = 0; i < stage3.size(); i += 2) d &= tab[p[offset[stage3[i]]]] | tab[p[offset[stage3[i + 1]]]];
+    comparisons += 8;
+    if (d != 0 && scan_arc(p, tab, d)) ++candidates;
+  };
+
+  for (int y = 3; y < image.rows - 3; ++y) {
+    const unsigned char* row = image.ptr<unsigned char>(y);
+    int x = 3;
+#if defined(__SSE2__)
+    // Sixteen pixels at a time through the staged tests, as 0xFF/0x00 lane masks; only the few
+    // pixels that pass all three go to the arc scan one by one. Same counts as count_pixel.
+    const __m128i t = _mm_set1_epi8(static_cast<char>(threshold));
+    const __m128i zero = _mm_setzero_si128();
+    auto nonzero = [&](__m128i a) { return _mm_xor_si128(_mm_cmpeq_epi8(a, zero), _mm_set1_epi8(-1)); };
+    for (; x + 16 <= image.cols - 3; x += 16) {
+      const unsigned char* p = row + x;
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+      const __m128i lo = _mm_subs_epu8(v, t);  // a pixel darker than this is "darker" (none if 0)
+      const __m128i hi = _mm_adds_epu8(v, t);  // brighter than this is "brighter" (none if 255)
+      auto pair = [&](int a, int b, __m128i& darker, __m128i& brighter) {
+        const __m128i ca = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + offset[a]));
+        const __m128i cb = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + offset[b]));
+        darker = nonzero(_mm_or_si128(_mm_subs_epu8(lo, ca), _mm_subs_epu8(lo, cb)));
+        brighter = nonzero(_mm_or_si128(_mm_subs_epu8(ca, hi), _mm_subs_epu8(cb, hi)));
+      };
+      __m128i darker, brighter, pair_darker, pair_brighter;
+      pair(0, 8, darker, brighter);
+      comparisons += 2 * 16;
+      const unsigned first = static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(darker, brighter)));
+      if (first == 0) continue;
+      for (std::size_t i = 0; i < stage2.size(); i += 2) {
+        pair(stage2[i], stage2[i + 1], pair_darker, pair_brighter);
+        darker = _mm_and_si128(darker, pair_darker);
+        brighter = _mm_and_si128(brighter, pair_brighter);
+      }
+      comparisons += 6 * static_cast<std::uint64_t>(std::popcount(first));
+      const unsigned second = static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(darker, brighter)));
+      if (second == 0) continue;
+      for (std::size_t i = 0; i < stage3.size(); i += 2) {
+        pair(stage3[i], stage3[i + 1], pair_darker, pair_brighter);
+        darker = _mm_and_si128(darker, pair_darker);
+        brighter = _mm_and_si128(brighter, pair_brighter);
+      }
+      comparisons += 8 * static_cast<std::uint64_t>(std::popcount(second));
+      const unsigned third_darker = static_cast<unsigned>(_mm_movemask_epi8(darker));
+      const unsigned third_brighter = static_cast<unsigned>(_mm_movemask_epi8(brighter));
+      for (unsigned lanes = third_darker | third_brighter; lanes != 0; lanes &= lanes - 1) {
+        const int lane = std::countr_zero(lanes);
+        const int d = static_cast<int>(((third_darker >> lane) & 1u) | (((third_brighter >> lane) & 1u) << 1));
+        if (scan_arc(p + lane, table.data() + 255 - p[lane], d)) ++candidates;
+      }
+    }
+#endif
+    for (; x < image.cols - 3; ++x) count_pixel(row + x);
   }
   work.pixels_tested = static_cast<std::uint64_t>(image.rows - 6) * static_cast<std::uint64_t>(image.cols - 6);
   work.comparisons = comparisons;
