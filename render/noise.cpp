@@ -11,12 +11,10 @@ namespace mite::render {
 namespace {
 
 // Rounds half up and clamps to [0, 255]: floor(value + 0.5), clamped, for every finite value.
-// Truncation is floor for the non-negative sums left after the two tests, and needs no libm call.
+// Truncation is floor for the non-negative sums left by the clamp, and needs no libm call, so
+// the loops calling this vectorise.
 std::uint8_t quantise(double value) {
-  const double shifted = value + 0.5;
-  if (!(shifted >= 0.0)) return 0;
-  if (shifted >= 255.0) return 255;
-  return static_cast<std::uint8_t>(static_cast<int>(shifted));
+  return static_cast<std::uint8_t>(static_cast<int>(std::clamp(value + 0.5, 0.0, 255.0)));
 }
 
 // Calls visit(i, draws) for pixels i = 0 .. count-1, where draws points at the pixel's
@@ -30,6 +28,14 @@ void with_normals_per_pixel(std::size_t count, std::size_t draws_per_pixel, sim:
     stream.fill_normal(std::span<double>(draws.data(), n * draws_per_pixel));
     for (std::size_t k = 0; k < n; ++k) visit(start + k, draws.data() + k * draws_per_pixel);
   }
+}
+
+// pixel += sigma * a standard normal, each pixel in order.
+void add_normals(Image& image, double sigma, sim::RandomStream& stream) {
+  std::uint8_t* pixels = image.pixels.data();
+  with_normals_per_pixel(image.pixels.size(), 1, stream, [pixels, sigma](std::size_t i, const double* draw) {
+    pixels[i] = quantise(pixels[i] + sigma * *draw);
+  });
 }
 
 void check_grey(const Image& image) {
@@ -107,6 +113,7 @@ void apply_noise(Image& image, const NoiseParams& params, NoiseState& state,
   const bool use_shot = params.electrons_per_level > 0.0;
   const bool use_read = read_sigma > 0.0;
   if (!use_pattern && !use_shot && !use_read) return;
+  if (!use_pattern && !use_shot) return add_normals(image, read_sigma, stream);  // the common case, one draw a pixel
   // Per pixel, in this order: shot noise's draw, then read noise's.
   const std::size_t draws_per_pixel = (use_shot ? 1 : 0) + (use_read ? 1 : 0);
   with_normals_per_pixel(image.pixels.size(), draws_per_pixel, stream, [&](std::size_t i, const double* draw) {
@@ -123,9 +130,7 @@ void add_gaussian_noise(Image& image, double sigma, sim::RandomStream& stream) {
   if (!(sigma >= 0.0 && std::isfinite(sigma)))
     throw std::invalid_argument("noise: gaussian_sigma: expected a number >= 0, got " +
                                 format_number(sigma));
-  with_normals_per_pixel(image.pixels.size(), 1, stream, [&](std::size_t i, const double* draw) {
-    image.pixels[i] = quantise(image.pixels[i] + sigma * *draw);
-  });
+  add_normals(image, sigma, stream);
 }
 
 }  // namespace mite::render
