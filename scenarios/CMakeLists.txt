@@ -14,6 +14,7 @@ add_library(mite_scenarios
   kitti_export.cpp
   numeric_guards.cpp
   runner.cpp
+  stage_profile.cpp
 )
 target_link_libraries(mite_scenarios PUBLIC mite_sim mite_energy mite_robots mite_render mite_navigate mite_classify nlohmann_json::nlohmann_json ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
 

@@ -22,6 +22,7 @@
 #include "scenarios/progress.hpp"
 #include "scenarios/training_view.hpp"
 #include "scenarios/runner.hpp"
+#include "scenarios/stage_profile.hpp"
 #include "scenarios/sweep/commands.hpp"
 #include "scenarios/sweep/report_html.hpp"
 
@@ -171,6 +172,10 @@ int run_cli(int argc, char** argv) {
   run->add_flag("--trace", trace, "Also write trace.jsonl (every recorded event, one JSON object a line)");
   bool run_quiet = false;
   run->add_flag("--quiet", run_quiet, "No progress line on stderr (it appears only on a terminal anyway)");
+  bool profile = false;
+  run->add_flag("--profile", profile,
+                "Time each stage of the run (setup, physics, camera, visual odometry, label pass, classifier) by the "
+                "wall clock: a table after the summary and \"profile\" in report.json; the results do not change");
   std::optional<int> frames;
   run->add_option("--frames", frames, "Write the first N frames of every camera as PNG to OUT/frames/ROBOT/")
       ->check(CLI::Range(0, 100000));
@@ -314,6 +319,7 @@ int run_cli(int argc, char** argv) {
       options.out_dir = out_dir.empty() ? config.outputs.dir : out_dir;
       if (!force) refuse_foreign_output_dir(options.out_dir, config.name);
       options.write_trace = trace || config.outputs.trace;
+      options.profile = profile;
       options.interrupt = &g_interrupt;
       std::signal(SIGINT, on_sigint);
       StatusLine progress(run_quiet);
@@ -326,6 +332,7 @@ int run_cli(int argc, char** argv) {
       progress.clear();
       write_report_html(options.out_dir);
       print_summary(result);
+      if (result.report.contains("profile")) std::printf("%s", profile_text(result.report["profile"]).c_str());
       return kExitOk;
     }
   } catch (const InputError& e) {

@@ -33,6 +33,7 @@
 #include "scenarios/placement_task.hpp"
 #include "scenarios/robot_model.hpp"
 #include "scenarios/scene_builder.hpp"
+#include "scenarios/stage_profile.hpp"
 #include "sim/event_queue.hpp"
 #include "sim/trace.hpp"
 #include "sim/world.hpp"
@@ -129,6 +130,7 @@ struct RunState {
   std::string frames_dir;                   // where the first frames go while the run lasts
   std::optional<KittiExport> kitti;         // /outputs/kitti
   std::optional<robots::SharedChannel> channel;  // /base_station/channel/shared
+  StageProfile* profile = nullptr;               // --profile: wall time by stage, else null
 };
 
 // The scene as `viewer`'s camera sees it now.
@@ -383,7 +385,10 @@ void expose_camera(RunState& run, RobotRun& robot) {
   if (!robot.alive) return;
   compose(run, robot);
   const auto& setup = *robot.config->camera;
-  const render::Exposure e = render::expose(run.scene, setup.config, *robot.camera, camera_pose(run, robot), robot.frame);
+  const render::Exposure e = [&] {
+    const StageTimer timer(run.profile, Stage::camera);
+    return render::expose(run.scene, setup.config, *robot.camera, camera_pose(run, robot), robot.frame);
+  }();
   robot.pixels_read += static_cast<std::int64_t>(e.counts.pixels_read);
   robot.last_frame_hash = e.frame_hash;
   run.trace.record(run.scheduler.now(), robot.config->name, "frame",
@@ -402,10 +407,19 @@ void expose_camera(RunState& run, RobotRun& robot) {
   reschedule_depletion(run, robot);
   if (!robot.alive) return;
   const Eigen::Isometry3d pose = camera_pose(run, robot);
-  for (auto& vo : robot.visual_odometry) run_visual_odometry_step(run, robot, vo, pose);
-  if (!robot.classifiers.empty() && some_card_can_trigger(run.scene, setup.config.camera, pose, robot.classifiers)) {
+  for (auto& vo : robot.visual_odometry) {
+    const StageTimer timer(run.profile, Stage::visual_odometry);
+    run_visual_odometry_step(run, robot, vo, pose);
+  }
+  if (robot.classifiers.empty()) return;
+  {
+    const StageTimer timer(run.profile, Stage::label_pass);
+    if (!some_card_can_trigger(run.scene, setup.config.camera, pose, robot.classifiers)) return;
     render::render_labels(run.scene, setup.config.camera, pose, /*with_depth=*/false, robot.labels);
-    for (auto& task : robot.classifiers) run_classify_step(run, robot, task);
+  }
+  for (auto& task : robot.classifiers) {
+    const StageTimer timer(run.profile, Stage::classifier);
+    run_classify_step(run, robot, task);
   }
 }
 
@@ -636,6 +650,9 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
 
   RunState run;
   run.config = &config;
+  StageProfile profile;
+  if (options.profile) run.profile = &profile;
+  std::optional<StageTimer> setup_timer(std::in_place, run.profile, Stage::setup);
   run.world = std::make_unique<sim::World>(config.physics);
   for (const auto& o : config.obstacles) run.world->add_obstacle(o);
   run.robots.resize(config.robots.size());
@@ -693,6 +710,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
       return;
     }
     if (options.on_progress && ++steps % 32 == 0) options.on_progress(run.scheduler.now(), config.duration);
+    const StageTimer timer(run.profile, Stage::physics);
     const sim::Time step_start = run.world->time();
     for (auto& robot : run.robots)
       if (robot.alive) robot.model->apply_controls(step_start);
@@ -727,6 +745,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   // robot model or the energy books meeting a non-finite value throw sim::NumericDivergence, and
   // a total beyond what int64 can hold std::overflow_error. Either way the run stops there and
   // fails like physics divergence.
+  setup_timer.reset();
   try {
     run.scheduler.run_until(config.duration);
   } catch (const SimulationFailure& e) {
@@ -797,6 +816,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
       {"base_station", {{"energy_j", base_station_j}, {"channel", channel_json(run.channel, end)}}},
       {"renderer", renderer},
   };
+  if (run.profile) result.report["profile"] = profile_json(profile, wall_s);
   if (auto where = first_non_finite(result.report, "")) {
     discard_trace();
     throw SimulationFailure("a result is not a finite number (report.json " + *where +

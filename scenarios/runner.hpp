@@ -43,6 +43,9 @@ struct RunOptions {
   // Called now and then (every few dozen physics steps) with the simulated time and the end;
   // for a progress line. It must not touch the run: the results do not depend on it.
   std::function<void(sim::Time now, sim::Time end)> on_progress;
+  // Time each stage of the run by the wall clock (scenarios/stage_profile.hpp) into report.json's
+  // "profile". The results do not depend on it.
+  bool profile = false;
 };
 
 struct RunResult {

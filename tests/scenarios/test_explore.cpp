@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -76,4 +77,42 @@ TEST(Explore, AShortenedMissionReportsConsistentSections) {
     }
     EXPECT_TRUE(std::filesystem::exists(out + "/report.html"));
   }
+}
+
+TEST(Explore, ProfileTimesEachStageWithoutChangingTheRun) {
+  const std::string scenario = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/explore.json";
+  auto run = [&](bool profile) {
+    const std::string out = mite::testing::make_temp_dir("explore_profile") + "/out";
+    std::vector<std::string> argv = {MITE_BINARY, "run", scenario, "--out", out, "--set", "/duration_s=2"};
+    if (profile) argv.push_back("--profile");
+    const auto r = run_process(argv);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find("where the run's wall time went") != std::string::npos, profile) << r.out;
+    return json::parse(read_text_file(out + "/report.json"));
+  };
+  const json plain = run(false), profiled = run(true);
+  EXPECT_FALSE(plain.contains("profile"));
+  EXPECT_EQ(plain["trace_hash"], profiled["trace_hash"]);
+  EXPECT_EQ(plain["robots"], profiled["robots"]);
+  const json& p = profiled["profile"];
+  const double run_s = p["run_wall_s"].get<double>();
+  EXPECT_DOUBLE_EQ(run_s, profiled["wall_time_s"].get<double>());
+  const json& robot = profiled["robots"][0];
+  const auto frames = robot["camera"]["frames"].get<std::int64_t>();
+  std::map<std::string, std::int64_t> calls;
+  double named_s = 0.0;
+  for (const auto& s : p["stages"]) {
+    calls[s["stage"].get<std::string>()] = s["calls"].get<std::int64_t>();
+    EXPECT_GE(s["wall_s"].get<double>(), 0.0);
+    named_s += s["wall_s"].get<double>();
+  }
+  EXPECT_EQ(calls.at("setup"), 1);
+  EXPECT_EQ(calls.at("physics"), 2000);  // 2 s of 1 ms steps
+  EXPECT_EQ(calls.at("camera"), frames);
+  EXPECT_EQ(calls.at("visual_odometry"), frames);  // one VO task
+  EXPECT_EQ(calls.at("label_pass"), frames);       // the coverage bound runs on every frame
+  EXPECT_LE(calls.at("classifier"), frames);
+  EXPECT_GE(calls.at("classifier"), robot["classification"][0]["frames_classified"].get<std::int64_t>());
+  EXPECT_LE(named_s, run_s);
+  EXPECT_NEAR(named_s + p["other_wall_s"].get<double>(), run_s, 1e-9);
 }
