@@ -3,7 +3,9 @@
 
 #include <opencv2/core/utility.hpp>
 
+#include <cstdint>
 #include <map>
+#include <string>
 
 #include "autonomy/navigate/slipd_training.hpp"
 #include "autonomy/navigate/visual_odometry.hpp"
@@ -36,7 +38,8 @@ const VoFixture& fixture(DetectorKind kind, double noise_sigma) {
   f.params.camera = testing::test_camera(size);
   f.params.detector.kind = kind;
   // Library defaults otherwise: the paper's Dynamic Thresholding range scaled to 128 x 128
-  // (35-70 keypoints), re-detection below 35 tracked points, 21 x 21 LK window, 3 levels.
+  // (35-70 keypoints), re-detection below 35 tracked points, the detector's LK window (16 x 16
+  // for FAST, 24 x 24 for SLIPD), 3 levels.
   f.params.detector.slipd_mask = random_sparse_mask(7, 8, 0.01, 1);
   return f;
 }
@@ -50,13 +53,32 @@ VoParams with_explore_tracking(VoParams params) {
   return params;
 }
 
+// OpenCV's default window, which the navigation experiments of docs/RESULTS.md pin.
+VoParams with_opencv_window(VoParams params) {
+  params.klt.window = 21;
+  return params;
+}
+
+VoParams tracking_variant(const VoParams& params, std::int64_t variant) {
+  if (variant == 1) return with_explore_tracking(params);
+  if (variant == 2) return with_opencv_window(params);
+  return params;
+}
+
+std::string tracking_label(std::int64_t variant) {
+  if (variant == 1) return ", LK 15x15/2, max_error 24 (explore)";
+  if (variant == 2) return ", LK 21x21/3 (OpenCV's default)";
+  return ", LK by detector (library default)";
+}
+
 // Mean cost per frame over a 40-frame sequence (detections included where they happen).
-// Args: detector kind, noise sigma, and 0 for the library's LK defaults or 1 for explore's.
+// Args: detector kind, noise sigma, and the LK settings: 0 the library's defaults, 1 explore's,
+// 2 OpenCV's default window.
 void BM_VoSequence128(benchmark::State& state) {
   cv::setNumThreads(1);
   const auto kind = static_cast<DetectorKind>(state.range(0));
   const VoFixture& f = fixture(kind, static_cast<double>(state.range(1)));
-  const VoParams params = state.range(2) == 0 ? f.params : with_explore_tracking(f.params);
+  const VoParams params = tracking_variant(f.params, state.range(2));
   VoStepWork work;
   for (auto _ : state) {
     VoState vo = initial_vo_state(params);
@@ -74,7 +96,7 @@ void BM_VoSequence128(benchmark::State& state) {
   state.counters["klt_points_per_frame"] = static_cast<double>(work.tracker.points) / frames;
   state.counters["ransac_hyp_per_frame"] = static_cast<double>(work.ransac.hypotheses) / frames;
   state.SetLabel(std::string(to_string(kind)) + " sigma " + std::to_string(state.range(1)) +
-                 (state.range(2) == 0 ? ", LK 21x21/3" : ", LK 15x15/2, max_error 24"));
+                 tracking_label(state.range(2)));
 }
 BENCHMARK(BM_VoSequence128)
     ->Args({static_cast<int>(DetectorKind::fast), 0, 0})
@@ -84,18 +106,22 @@ BENCHMARK(BM_VoSequence128)
     ->Args({static_cast<int>(DetectorKind::fast), 0, 1})
     ->Args({static_cast<int>(DetectorKind::fast_dt), 0, 1})
     ->Args({static_cast<int>(DetectorKind::fast_dt), 20, 1})
+    ->Args({static_cast<int>(DetectorKind::fast), 0, 2})
+    ->Args({static_cast<int>(DetectorKind::fast_dt), 0, 2})
+    ->Args({static_cast<int>(DetectorKind::fast_dt), 20, 2})
     ->Unit(benchmark::kMillisecond);
 
 // One tracking step (no re-detection) from a warmed-up state; args: LK window, pyramid levels.
 void BM_VoTrackingStep128(benchmark::State& state) {
   cv::setNumThreads(1);
   const VoFixture& f = fixture(DetectorKind::fast_dt, 0.0);
-  VoState warmed = initial_vo_state(f.params);
-  for (int i = 0; i < 10; ++i) vo_step(warmed, f.frames[static_cast<std::size_t>(i)], f.scales[static_cast<std::size_t>(i)], f.params);
+  // Warmed up with the window under test: the pyramids carry a border as wide as the window.
   VoParams no_redetect = f.params;
-  no_redetect.min_tracked = 1;
   no_redetect.klt.window = static_cast<int>(state.range(0));
   no_redetect.klt.pyramid_levels = static_cast<int>(state.range(1));
+  VoState warmed = initial_vo_state(no_redetect);
+  for (int i = 0; i < 10; ++i) vo_step(warmed, f.frames[static_cast<std::size_t>(i)], f.scales[static_cast<std::size_t>(i)], no_redetect);
+  no_redetect.min_tracked = 1;
   std::size_t tracked = 0;
   for (auto _ : state) {
     VoState vo = warmed;
@@ -105,7 +131,12 @@ void BM_VoTrackingStep128(benchmark::State& state) {
   }
   state.counters["tracked"] = static_cast<double>(tracked);
 }
-BENCHMARK(BM_VoTrackingStep128)->Args({21, 3})->Args({11, 2})->Unit(benchmark::kMicrosecond);
+// OpenCV's LK runs eight pixels of a window row at a time and the rest one by one: 15, 16, 21
+// and 24 show what that costs. At 128 x 128 a third level is never built for a window of 16
+// or more (OpenCV stops at a level no wider than the window), so 21/3 is 21/2.
+BENCHMARK(BM_VoTrackingStep128)
+    ->Args({16, 3})->Args({21, 3})->Args({11, 2})->Args({15, 2})->Args({24, 3})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace mite::navigate

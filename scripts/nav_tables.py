@@ -5,7 +5,8 @@ Usage: scripts/nav_tables.py OUT_ROOT [TABLE...]
 OUT_ROOT holds one folder per sweep, named as the sweep (`mite sweep FILE --out OUT_ROOT/NAME`):
 nav_static_noise, nav_static_noise_redetect, nav_dynamic_noise, nav_detectors, nav_dt_range,
 nav_slipd_static_noise, nav_easy_static_noise, nav_hard_static_noise, nav_easy_dynamic_noise,
-nav_hard_dynamic_noise. TABLE names one of the functions below (default: all). Means and
+nav_hard_dynamic_noise, and for the LK window comparison nav_lk_window, nav_easy_lk_window,
+nav_hard_lk_window. TABLE names one of the functions below (default: all). Means and
 standard errors come from each sweep's summary.json; "same run" counts compare the trace hashes
 of results.jsonl seed by seed; step directions are read from the runs' trajectory_*_vo.csv.
 VO energy per frame is the task's on-board energy / 121 frames.
@@ -17,6 +18,7 @@ FRAMES = 121
 SIGMA = '/robots/0/camera/noise/gaussian_sigma'
 DET = '/robots/0/tasks/0/detector'
 WALK = '/robots/0/camera/noise/random_walk'
+WINDOW = '/robots/0/tasks/0/klt/window'
 DTR = '/robots/0/tasks/0/dynamic_threshold'
 N = '/robots/0/navigation/0/'
 E, MSE, ATE, KITTI = N + 'errors/mean_euclidean_m', N + 'errors/mse_m2', N + 'ate/rmse_m', N + 'relative/translation_percent'
@@ -364,9 +366,69 @@ def fast_vs_dt_se():
     return difference_in_se(lambda row, det: row[1], 'fast_dt', 'fast')
 
 
+LK_SWEEPS = [('easy', 'nav_easy_lk_window'), ('medium', 'nav_lk_window'), ('hard', 'nav_hard_lk_window')]
+DETECTORS = [('fast', 'FAST'), ('fast_dt', 'FAST+DT'), ('slipd', 'SLIPD+DT')]
+LK_WINDOWS = (16, 24)  # each against OpenCV's 21
+
+
+def lk_runs(name):
+    """Mean Euclidean error by (window, sigma, detector, seed), from a sweep's results.jsonl."""
+    out = {}
+    for line in open(os.path.join(ROOT, name, 'results.jsonl')):
+        r = json.loads(line)
+        o = r['overrides']
+        out[(o[WINDOW], o[SIGMA], o[DET], r['seed'])] = r['metrics'][E]
+    return out
+
+
+def paired(runs, sigma, det, window):
+    """Mean of window 21's errors, of `window`'s, and their seed-by-seed difference in standard errors."""
+    seeds = sorted(s for (w, g, d, s) in runs if (w, g, d) == (21, sigma, det))
+    old = [runs[(21, sigma, det, s)] for s in seeds]
+    new = [runs[(window, sigma, det, s)] for s in seeds]
+    diff = [b - a for a, b in zip(old, new)]
+    mean = sum(diff) / len(diff)
+    se = math.sqrt(sum((x - mean) ** 2 for x in diff) / (len(diff) - 1) / len(diff))
+    return sum(old) / len(old), sum(new) / len(new), (mean / se if se > 0 else 0.0)
+
+
+def lk_window():
+    """Mean Euclidean error with LK windows 21 (OpenCV's), 16 and 24 per trajectory, detector and
+    sigma, each of 16 and 24 with its difference from 21 in standard errors of the seed-by-seed
+    (paired) difference; then, per detector and window, the cells where it is lower or higher
+    than 21 by more than two of them."""
+    out = []
+    tally = {}
+    for trajectory, name in LK_SWEEPS:
+        runs = lk_runs(name)
+        head = ['sigma'] + [f'{label}: 21 / 16 (s.e.) / 24 (s.e.)' for _, label in DETECTORS]
+        out += [f'{trajectory}:', '', row(head), sep(len(head))]
+        for g in SIGMAS:
+            c = [g]
+            for det, _ in DETECTORS:
+                parts = []
+                for w in LK_WINDOWS:
+                    old, new, z = paired(runs, g, det, w)
+                    t = tally.setdefault((det, w), [0, 0, 0])
+                    t[0] += z < -2
+                    t[1] += z > 2
+                    t[2] += 1
+                    parts.append(f'{new:.3f} ({z:+.1f})')
+                c.append(f'{old:.3f} / ' + ' / '.join(parts))
+            out.append(row(c))
+        out.append('')
+    head = ['detector', 'window', 'cells lower than 21 by > 2 s.e.', 'cells higher by > 2 s.e.', 'cells']
+    out += [row(head), sep(len(head))]
+    for det, label in DETECTORS:
+        for w in LK_WINDOWS:
+            lower, higher, n = tally[(det, w)]
+            out.append(row([label, w, lower, higher, n]))
+    return '\n'.join(out)
+
+
 ALL = ['summary', 'medium_static', 'medium_redetect', 'medium_dynamic', 'medium_detectors', 'medium_slipd_every_sigma',
        'dt_range', 'easy_static', 'easy_slipd', 'easy_dynamic', 'hard_static', 'hard_slipd', 'hard_dynamic',
-       'redetections', 'steps', 'diff_se', 'fast_vs_dt_se']
+       'redetections', 'steps', 'diff_se', 'fast_vs_dt_se', 'lk_window']
 
 if __name__ == '__main__':
     if len(sys.argv) < 2:

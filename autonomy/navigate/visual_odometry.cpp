@@ -14,7 +14,9 @@ namespace mite::navigate {
 
 std::vector<std::string> KltParams::validate() const {
   std::vector<std::string> problems;
-  if (window < 3 || window > 101) problems.push_back("window: expected an integer in [3, 101], got " + std::to_string(window));
+  if (window != 0 && (window < 3 || window > 101)) {
+    problems.push_back("window: expected 0 (by detector) or an integer in [3, 101], got " + std::to_string(window));
+  }
   if (pyramid_levels < 0 || pyramid_levels > 8) {
     problems.push_back("pyramid_levels: expected an integer in [0, 8], got " + std::to_string(pyramid_levels));
   }
@@ -22,6 +24,11 @@ std::vector<std::string> KltParams::validate() const {
   if (!(epsilon > 0.0) || !std::isfinite(epsilon)) problems.push_back("epsilon: expected a finite number > 0");
   if (!(max_error >= 0.0) || !std::isfinite(max_error)) problems.push_back("max_error: expected a finite number >= 0");
   return problems;
+}
+
+int klt_window_for(const KltParams& klt, DetectorKind detector) {
+  if (klt.window != 0) return klt.window;
+  return detector == DetectorKind::slipd ? 24 : 16;
 }
 
 std::vector<std::string> EssentialRansacParams::validate() const {
@@ -110,7 +117,8 @@ VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const V
 
   VoStepResult result;
   cv::Mat current = image.clone();
-  const cv::Size window(params.klt.window, params.klt.window);
+  const int window_side = klt_window_for(params.klt, params.detector.kind);
+  const cv::Size window(window_side, window_side);
   std::vector<cv::Mat> pyramid;
   cv::buildOpticalFlowPyramid(current, pyramid, window, params.klt.pyramid_levels, true);
   result.work.tracker.pyramid_pixels = pyramid_pixel_count(current, params.klt.pyramid_levels);
@@ -131,7 +139,7 @@ VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const V
       const auto n = static_cast<std::uint64_t>(state.previous_points.size());
       result.work.tracker.points = n;
       result.work.tracker.window_pixel_visits = n * static_cast<std::uint64_t>(params.klt.pyramid_levels + 1) *
-                                                static_cast<std::uint64_t>(params.klt.window * params.klt.window) *
+                                                static_cast<std::uint64_t>(window_side * window_side) *
                                                 static_cast<std::uint64_t>(1 + params.klt.max_iterations);
     }
     std::vector<cv::Point2f> previous_kept;

@@ -23,7 +23,10 @@
 namespace mite::navigate {
 
 struct KltParams {
-  int window = 21;          // square search window side, pixels
+  // Square search window side, pixels; 0 picks it by detector (klt_window_for). Multiples of
+  // 8 are cheap: OpenCV 4.6's LK works on eight pixels of a window row at a time and on the
+  // rest one by one, so 16 costs about half as much as 15 or 21 (bench/navigate_vo.cpp).
+  int window = 0;
   int pyramid_levels = 3;   // levels above the full-resolution image (OpenCV's maxLevel)
   int max_iterations = 30;
   double epsilon = 0.01;
@@ -37,6 +40,14 @@ struct KltParams {
 
   std::vector<std::string> validate() const;
 };
+
+// The window VO tracks with: KltParams::window, or when it is 0 the detector's own. FAST's
+// corners track best with 16, SLIPD's keypoints with 24. Against OpenCV's 21 at 128x128
+// (docs/RESULTS.md, "LK window"; 39 cells of 10 seeds per detector): 16 has a lower error by
+// more than two standard errors in 8 cells for FAST and 6 for FAST+DT and a higher one in none;
+// 24 for SLIPD+DT is lower in 10 and higher in 1. The other pairings lose (24 for FAST+DT is
+// higher in 9 cells, 16 for SLIPD+DT in 16).
+int klt_window_for(const KltParams& klt, DetectorKind detector);
 
 struct EssentialRansacParams {
   double confidence = 0.999;

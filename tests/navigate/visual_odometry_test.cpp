@@ -84,6 +84,35 @@ TEST(VisualOdometry, RecoversKnownMotionBetweenTwoFrames) {
   EXPECT_GT(start.work.detector.comparisons, 0u);
 }
 
+// Window 0 means the detector's own window: the run is the very run with that window given,
+// and the tracker's work is counted with it.
+TEST(VisualOdometry, WindowZeroTracksWithTheDetectorsWindow) {
+  KltParams klt;
+  EXPECT_EQ(klt.window, 0);
+  EXPECT_EQ(klt_window_for(klt, DetectorKind::fast), 16);
+  EXPECT_EQ(klt_window_for(klt, DetectorKind::fast_dt), 16);
+  EXPECT_EQ(klt_window_for(klt, DetectorKind::slipd), 24);
+  klt.window = 21;
+  EXPECT_EQ(klt_window_for(klt, DetectorKind::slipd), 21);
+
+  const SyntheticRoom room;
+  const auto frames = render_all(room, {Pose::Identity(), testing::pose_from_yaw(0.02, {0.05, 0.0, 0.1})});
+  auto second_step = [&](int window) {
+    VoParams params = test_params();
+    params.klt.window = window;
+    VoState state = initial_vo_state(params);
+    vo_step(state, frames[0], 0.0, params);
+    return vo_step(state, frames[1], 0.05, params);
+  };
+  const VoStepResult by_detector = second_step(0);
+  const VoStepResult given = second_step(16);
+  const VoStepResult other = second_step(21);
+  EXPECT_TRUE(by_detector.pose.matrix() == given.pose.matrix());
+  EXPECT_EQ(by_detector.tracked, given.tracked);
+  EXPECT_EQ(by_detector.work.tracker.window_pixel_visits, given.work.tracker.window_pixel_visits);
+  EXPECT_EQ(given.work.tracker.window_pixel_visits * 21 * 21, other.work.tracker.window_pixel_visits * 16 * 16);
+}
+
 // LK reports "found" for patches it could not match; the error limit drops them. The second
 // frame is the first with its right half replaced by strong noise: with the limit, no track
 // survives there; without it, LK keeps many.
