@@ -38,7 +38,7 @@ const VoFixture& fixture(DetectorKind kind, double noise_sigma) {
   f.params.camera = testing::test_camera(size);
   f.params.detector.kind = kind;
   // Library defaults otherwise: the paper's Dynamic Thresholding range scaled to 128 x 128
-  // (35-70 keypoints), re-detection below 35 tracked points, the detector's LK window (16 x 16
+  // (35-70 keypoints), re-detection below 70 tracked points, the detector's LK window (16 x 16
   // for FAST, 24 x 24 for SLIPD), 3 levels.
   f.params.detector.slipd_mask = random_sparse_mask(7, 8, 0.01, 1);
   return f;
