@@ -53,8 +53,9 @@ VoParams with_explore_tracking(VoParams params) {
   return params;
 }
 
-// OpenCV's default window, which the navigation experiments of docs/RESULTS.md pin.
+// OpenCV's LK with its default window, which the navigation experiments of docs/RESULTS.md pin.
 VoParams with_opencv_window(VoParams params) {
+  params.klt.tracker = KltTracker::opencv;
   params.klt.window = 21;
   return params;
 }
@@ -67,7 +68,7 @@ VoParams tracking_variant(const VoParams& params, std::int64_t variant) {
 
 std::string tracking_label(std::int64_t variant) {
   if (variant == 1) return ", LK 15x15/2, max_error 24 (explore)";
-  if (variant == 2) return ", LK 21x21/3 (OpenCV's default)";
+  if (variant == 2) return ", OpenCV's LK 21x21/3 (the experiments' pin)";
   return ", LK by detector (library default)";
 }
 
@@ -111,7 +112,8 @@ BENCHMARK(BM_VoSequence128)
     ->Args({static_cast<int>(DetectorKind::fast_dt), 20, 2})
     ->Unit(benchmark::kMillisecond);
 
-// One tracking step (no re-detection) from a warmed-up state; args: LK window, pyramid levels.
+// One tracking step (no re-detection) from a warmed-up state; args: LK window, pyramid levels,
+// tracker (0 mite's, 1 OpenCV's).
 void BM_VoTrackingStep128(benchmark::State& state) {
   cv::setNumThreads(1);
   const VoFixture& f = fixture(DetectorKind::fast_dt, 0.0);
@@ -119,6 +121,7 @@ void BM_VoTrackingStep128(benchmark::State& state) {
   VoParams no_redetect = f.params;
   no_redetect.klt.window = static_cast<int>(state.range(0));
   no_redetect.klt.pyramid_levels = static_cast<int>(state.range(1));
+  no_redetect.klt.tracker = state.range(2) == 1 ? KltTracker::opencv : KltTracker::mite;
   VoState warmed = initial_vo_state(no_redetect);
   for (int i = 0; i < 10; ++i) vo_step(warmed, f.frames[static_cast<std::size_t>(i)], f.scales[static_cast<std::size_t>(i)], no_redetect);
   no_redetect.min_tracked = 1;
@@ -130,12 +133,15 @@ void BM_VoTrackingStep128(benchmark::State& state) {
     tracked = step.tracked;
   }
   state.counters["tracked"] = static_cast<double>(tracked);
+  state.SetLabel(state.range(2) == 1 ? "OpenCV's LK" : "mite's LK");
 }
 // OpenCV's LK runs eight pixels of a window row at a time and the rest one by one: 15, 16, 21
-// and 24 show what that costs. At 128 x 128 a third level is never built for a window of 16
-// or more (OpenCV stops at a level no wider than the window), so 21/3 is 21/2.
+// and 24 show what that costs; mite's runs every row in eight-pixel chunks. At 128 x 128 a third
+// level is never built for a window of 16 or more (OpenCV stops at a level no wider than the
+// window), so 21/3 is 21/2.
 BENCHMARK(BM_VoTrackingStep128)
-    ->Args({16, 3})->Args({21, 3})->Args({11, 2})->Args({15, 2})->Args({24, 3})
+    ->Args({16, 3, 0})->Args({21, 3, 0})->Args({11, 2, 0})->Args({15, 2, 0})->Args({24, 3, 0})
+    ->Args({16, 3, 1})->Args({21, 3, 1})->Args({11, 2, 1})->Args({15, 2, 1})->Args({24, 3, 1})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

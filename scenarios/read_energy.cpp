@@ -145,6 +145,8 @@ VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<C
   p.min_tracked = static_cast<std::size_t>(t.integer("min_tracked", 0, 0, 1'000'000));
   vo.scale_source = t.choice("scale_source", "truth", {"truth", "imu"}) == "imu" ? ScaleSource::imu : ScaleSource::truth;
   ObjectReader klt = t.object("klt");
+  p.klt.tracker = klt.choice("tracker", "mite", {"mite", "opencv"}) == "opencv" ? navigate::KltTracker::opencv
+                                                                               : navigate::KltTracker::mite;
   p.klt.window = static_cast<int>(klt.integer("window", p.klt.window, 0, 101));
   p.klt.pyramid_levels = static_cast<int>(klt.integer("pyramid_levels", p.klt.pyramid_levels, 0, 8));
   p.klt.max_iterations = static_cast<int>(klt.integer("max_iterations", p.klt.max_iterations, 1, 1000));

@@ -7,6 +7,7 @@ add_library(mite_navigate
   slipd_mask_io.cpp
   slipd_training.cpp
   keypoint_detector.cpp
+  pyramidal_lk.cpp
   relative_pose.cpp
   visual_odometry.cpp
   inertial_odometry.cpp

@@ -1,5 +1,6 @@
 #include "autonomy/navigate/visual_odometry.hpp"
 
+#include "autonomy/navigate/pyramidal_lk.hpp"
 #include "autonomy/navigate/relative_pose.hpp"
 
 #include <opencv2/calib3d.hpp>
@@ -132,10 +133,22 @@ VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const V
     std::vector<unsigned char> status;
     std::vector<float> error;
     if (!state.previous_points.empty()) {
-      const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, params.klt.max_iterations,
-                                      params.klt.epsilon);
-      cv::calcOpticalFlowPyrLK(state.previous_pyramid, pyramid, state.previous_points, tracked_points, status, error,
-                               window, params.klt.pyramid_levels, criteria);
+      if (params.klt.tracker == KltTracker::opencv) {
+        const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, params.klt.max_iterations,
+                                        params.klt.epsilon);
+        cv::calcOpticalFlowPyrLK(state.previous_pyramid, pyramid, state.previous_points, tracked_points, status, error,
+                                 window, params.klt.pyramid_levels, criteria);
+      } else {
+        LkTrackParams lk;
+        lk.window = window_side;
+        lk.max_iterations = params.klt.max_iterations;
+        lk.epsilon = params.klt.epsilon;
+        LkTracks tracks = track_pyramidal_lk(state.previous_pyramid, pyramid, state.previous_points,
+                                             params.klt.pyramid_levels, lk);
+        tracked_points = std::move(tracks.points);
+        status = std::move(tracks.found);
+        error = std::move(tracks.error);
+      }
       const auto n = static_cast<std::uint64_t>(state.previous_points.size());
       result.work.tracker.points = n;
       result.work.tracker.window_pixel_visits = n * static_cast<std::uint64_t>(params.klt.pyramid_levels + 1) *

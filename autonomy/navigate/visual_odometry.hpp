@@ -22,10 +22,18 @@
 
 namespace mite::navigate {
 
+// Which pyramidal LK tracks the points: mite's (autonomy/navigate/pyramidal_lk.hpp: OpenCV's
+// algorithm with exact integer window sums and every window row in SIMD chunks) or OpenCV
+// 4.6's calcOpticalFlowPyrLK, whose float sums round differently; the experiments behind
+// docs/RESULTS.md's navigation numbers pin OpenCV's.
+enum class KltTracker { mite, opencv };
+
 struct KltParams {
-  // Square search window side, pixels; 0 picks it by detector (klt_window_for). Multiples of
-  // 8 are cheap: OpenCV 4.6's LK works on eight pixels of a window row at a time and on the
-  // rest one by one, so 16 costs about half as much as 15 or 21 (bench/navigate_vo.cpp).
+  KltTracker tracker = KltTracker::mite;
+  // Square search window side, pixels; 0 picks it by detector (klt_window_for). With OpenCV's
+  // tracker multiples of 8 are cheap: OpenCV 4.6's LK works on eight pixels of a window row at
+  // a time and on the rest one by one, so 16 costs about half as much as 15 or 21
+  // (bench/navigate_vo.cpp); mite's costs whole eight-pixel chunks for any side.
   int window = 0;
   int pyramid_levels = 3;   // levels above the full-resolution image (OpenCV's maxLevel)
   int max_iterations = 30;

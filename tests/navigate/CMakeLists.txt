@@ -9,6 +9,7 @@ mite_add_test(navigate_tests
     slipd_test.cpp
     relative_pose_test.cpp
     visual_odometry_test.cpp
+    pyramidal_lk_test.cpp
     trajectory_metrics_test.cpp
     kitti_io_test.cpp
     view_correspondences_test.cpp

@@ -167,6 +167,33 @@ TEST(VisualOdometry, ShortSequenceFollowsGroundTruth) {
   EXPECT_GT(work.ransac.hypotheses, 0u);
 }
 
+// mite's LK and OpenCV's differ only in how their float window sums round, so VO follows the
+// same path with either: on this noisy sequence the two trajectories stay within a millimetre
+// of each other (the path is 1.1 m), and mite's is the one a default VoParams uses.
+TEST(VisualOdometry, MitesAndOpenCvsTrackersFollowTheSamePath) {
+  const SyntheticRoom room;
+  const Trajectory truth = testing::forward_trajectory(20, 0.06, 0.015);
+  const auto frames = render_all(room, truth, 10.0);
+  const auto scales = ground_truth_scales(truth);
+  EXPECT_EQ(VoParams{}.klt.tracker, KltTracker::mite);
+  VoParams with_opencv = test_params();
+  with_opencv.klt.tracker = KltTracker::opencv;
+  VoStepWork mite_work, opencv_work;
+  const Trajectory ours = run_visual_odometry(frames, scales, test_params(), &mite_work);
+  const Trajectory theirs = run_visual_odometry(frames, scales, with_opencv, &opencv_work);
+  ASSERT_EQ(ours.size(), theirs.size());
+  double largest_gap = 0.0;
+  bool any_bit_differs = false;
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    largest_gap = std::max(largest_gap, (ours[i].translation() - theirs[i].translation()).norm());
+    any_bit_differs |= std::memcmp(ours[i].matrix().data(), theirs[i].matrix().data(), sizeof(double) * 16) != 0;
+  }
+  std::printf("largest position gap between the trackers: %.6f m\n", largest_gap);
+  EXPECT_LT(largest_gap, 1e-3);
+  EXPECT_TRUE(any_bit_differs) << "the two trackers round differently: identical bits mean one tracker ran twice";
+  EXPECT_EQ(mite_work.tracker.points, opencv_work.tracker.points);
+}
+
 TEST(VisualOdometry, RepeatsBitForBit) {
   const SyntheticRoom room;
   const Trajectory truth = testing::forward_trajectory(20, 0.06, 0.015);
