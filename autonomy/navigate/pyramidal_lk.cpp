@@ -7,9 +7,14 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define MITE_LK_AVX2 1
 #endif
 
 namespace mite::navigate {
@@ -167,6 +172,19 @@ MismatchSums mismatch_scalar(const cv::Mat& next, int x0, int y0, const Weights&
   return sums;
 }
 
+// Calls f(std::integral_constant<int, N>()) with N = `chunks` for the common counts 1-4, so
+// that the kernels keep their per-chunk state in registers, and N = 0 (any count) otherwise.
+template <typename F>
+MismatchSums by_chunk_count(int chunks, F&& f) {
+  switch (chunks) {
+    case 1: return f(std::integral_constant<int, 1>());
+    case 2: return f(std::integral_constant<int, 2>());
+    case 3: return f(std::integral_constant<int, 3>());
+    case 4: return f(std::integral_constant<int, 4>());
+    default: return f(std::integral_constant<int, 0>());
+  }
+}
+
 // ---- SSE2 kernels: the same integers, eight lanes at a time ----
 #if defined(__SSE2__)
 
@@ -255,6 +273,56 @@ GradientSums extract_patch_sse2(const cv::Mat& image, const cv::Mat& derivative,
   return sums;
 }
 
+// The patch's rows, walked one window row at a time.
+struct PatchCursor {
+  const std::int16_t* grey;
+  const std::int16_t* dx;
+  const std::int16_t* dy;
+  int lanes;
+  PatchCursor(const Patch& patch, const WindowLayout& layout)
+      : grey(patch.grey.data()), dx(patch.dx.data()), dy(patch.dy.data()), lanes(layout.lanes) {}
+  void next_row() {
+    grey += lanes;
+    dx += lanes;
+    dy += lanes;
+  }
+};
+
+// Row `row`'s pixels c..c+7, each paired with its right neighbour: pixels 0-3 in `lo`, 4-7 in `hi`.
+inline void load_pixel_pairs(const std::uint8_t* row, int c, __m128i& lo, __m128i& hi) {
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i p = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + c)), zero);
+  const __m128i q = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + c + 1)), zero);
+  lo = _mm_unpacklo_epi16(p, q);
+  hi = _mm_unpackhi_epi16(p, q);
+}
+
+// One chunk of one window row: J interpolated between the chunk's top-row pairs and row `below`
+// (whose pairs become the next row's top), then (J - I) * dI, or |J - I| on counted lanes,
+// added to the 32-bit lanes of sx, sy. `at` is the chunk's first lane in the patch row.
+template <bool kAbsolute>
+inline void mismatch_chunk_sse2(__m128i& top_lo, __m128i& top_hi, const std::uint8_t* below, int c, __m128i w_top,
+                                __m128i w_bottom, const std::int16_t* grey, const std::int16_t* dx, const std::int16_t* dy,
+                                const std::int16_t* counted, __m128i& sx, __m128i& sy) {
+  const __m128i round = _mm_set1_epi32(1 << (kGreyShift - 1));
+  __m128i below_lo, below_hi;
+  load_pixel_pairs(below, c, below_lo, below_hi);
+  __m128i lo = _mm_add_epi32(_mm_madd_epi16(top_lo, w_top), _mm_madd_epi16(below_lo, w_bottom));
+  __m128i hi = _mm_add_epi32(_mm_madd_epi16(top_hi, w_top), _mm_madd_epi16(below_hi, w_bottom));
+  top_lo = below_lo;
+  top_hi = below_hi;
+  lo = _mm_srai_epi32(_mm_add_epi32(lo, round), kGreyShift);
+  hi = _mm_srai_epi32(_mm_add_epi32(hi, round), kGreyShift);
+  const __m128i diff = _mm_sub_epi16(_mm_packs_epi32(lo, hi), load16(grey));
+  if constexpr (kAbsolute) {
+    const __m128i magnitude = _mm_max_epi16(diff, _mm_sub_epi16(_mm_setzero_si128(), diff));
+    sx = _mm_add_epi32(sx, _mm_madd_epi16(magnitude, load16(counted)));
+  } else {
+    sx = _mm_add_epi32(sx, _mm_madd_epi16(diff, load16(dx)));
+    sy = _mm_add_epi32(sy, _mm_madd_epi16(diff, load16(dy)));
+  }
+}
+
 // Eight lanes at a time, each window row's grey levels interpolated from the row and the one
 // below it. A row of the next image is loaded and widened once and serves twice: as the bottom
 // of one window row and the top of the next.
@@ -265,55 +333,29 @@ MismatchSums mismatch_sse2_chunks(const cv::Mat& next, int x0, int y0, const Wei
   const __m128i w_top = weight_pairs(w.w00, w.w01);
   const __m128i w_bottom = weight_pairs(w.w10, w.w11);
   const __m128i zero = _mm_setzero_si128();
-  const __m128i round = _mm_set1_epi32(1 << (kGreyShift - 1));
   // A madd adds at most 2 * 8161 * 4081 < 2^31 / 31 to a lane, so 31 chunk-rows fit in 32
   // bits before the lanes are added into 64-bit sums.
   const int rows_per_flush = std::max(1, 31 / n);
   const std::ptrdiff_t step = static_cast<std::ptrdiff_t>(next.step[0]);
-  const int lanes = layout.lanes;
   const int* starts = layout.chunk_start.data();
-  const std::int16_t* grey = patch.grey.data();
-  const std::int16_t* dx = patch.dx.data();
-  const std::int16_t* dy = patch.dy.data();
   const std::int16_t* counted = layout.counted.data();
+  PatchCursor at_row(patch, layout);
   // Per chunk: the current top row's pixels c..c+7 paired with their right neighbours.
   constexpr int kMax = kChunks > 0 ? kChunks : kMaxChunks;
   __m128i pairs_lo[kMax], pairs_hi[kMax];
-  auto load_pairs = [&](const std::uint8_t* row, int c, __m128i& lo, __m128i& hi) {
-    const __m128i p = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + c)), zero);
-    const __m128i q = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + c + 1)), zero);
-    lo = _mm_unpacklo_epi16(p, q);
-    hi = _mm_unpackhi_epi16(p, q);
-  };
   const std::uint8_t* row = grey_row(next, y0) + x0;
-  for (int k = 0; k < n; ++k) load_pairs(row, starts[k], pairs_lo[k], pairs_hi[k]);
+  for (int k = 0; k < n; ++k) load_pixel_pairs(row, starts[k], pairs_lo[k], pairs_hi[k]);
 
   MismatchSums sums;
   __m128i sx = zero, sy = zero;
   for (int y = 0; y < layout.side; ++y) {
     row += step;
     for (int k = 0; k < n; ++k) {
-      __m128i below_lo, below_hi;
-      load_pairs(row, starts[k], below_lo, below_hi);
-      __m128i lo = _mm_add_epi32(_mm_madd_epi16(pairs_lo[k], w_top), _mm_madd_epi16(below_lo, w_bottom));
-      __m128i hi = _mm_add_epi32(_mm_madd_epi16(pairs_hi[k], w_top), _mm_madd_epi16(below_hi, w_bottom));
-      pairs_lo[k] = below_lo;
-      pairs_hi[k] = below_hi;
-      lo = _mm_srai_epi32(_mm_add_epi32(lo, round), kGreyShift);
-      hi = _mm_srai_epi32(_mm_add_epi32(hi, round), kGreyShift);
       const int at = k * kChunk;
-      const __m128i diff = _mm_sub_epi16(_mm_packs_epi32(lo, hi), load16(grey + at));
-      if constexpr (kAbsolute) {
-        const __m128i magnitude = _mm_max_epi16(diff, _mm_sub_epi16(zero, diff));
-        sx = _mm_add_epi32(sx, _mm_madd_epi16(magnitude, load16(counted + at)));
-      } else {
-        sx = _mm_add_epi32(sx, _mm_madd_epi16(diff, load16(dx + at)));
-        sy = _mm_add_epi32(sy, _mm_madd_epi16(diff, load16(dy + at)));
-      }
+      mismatch_chunk_sse2<kAbsolute>(pairs_lo[k], pairs_hi[k], row, starts[k], w_top, w_bottom, at_row.grey + at, at_row.dx + at, at_row.dy + at,
+                                     counted + at, sx, sy);
     }
-    grey += lanes;
-    dx += lanes;
-    dy += lanes;
+    at_row.next_row();
     if ((y + 1) % rows_per_flush == 0 || y + 1 == layout.side) {
       sums.x += lane_sum(sx);
       if constexpr (!kAbsolute) sums.y += lane_sum(sy);
@@ -323,47 +365,150 @@ MismatchSums mismatch_sse2_chunks(const cv::Mat& next, int x0, int y0, const Wei
   return sums;
 }
 
-template <bool kAbsolute>
-MismatchSums mismatch_sse2(const cv::Mat& next, int x0, int y0, const Weights& w, const WindowLayout& layout,
-                           const Patch& patch) {
-  const int chunks = static_cast<int>(layout.chunk_start.size());
-  switch (chunks) {
-    case 1: return mismatch_sse2_chunks<kAbsolute, 1>(next, x0, y0, w, layout, patch, chunks);
-    case 2: return mismatch_sse2_chunks<kAbsolute, 2>(next, x0, y0, w, layout, patch, chunks);
-    case 3: return mismatch_sse2_chunks<kAbsolute, 3>(next, x0, y0, w, layout, patch, chunks);
-    case 4: return mismatch_sse2_chunks<kAbsolute, 4>(next, x0, y0, w, layout, patch, chunks);
-    default: return mismatch_sse2_chunks<kAbsolute, 0>(next, x0, y0, w, layout, patch, chunks);
+#endif
+
+// ---- AVX2 kernel: two chunks side by side in one 256-bit register ----
+#if defined(MITE_LK_AVX2)
+
+__attribute__((target("avx2"))) std::int64_t lane_sum256(const __m256i& v) {
+  alignas(32) std::int32_t lanes[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lanes), v);
+  std::int64_t sum = 0;
+  for (std::int32_t lane : lanes) sum += lane;
+  return sum;
+}
+
+// Chunks at columns c0 and c1 of a row, each pixel paired with its right neighbour, as in
+// interpolate_grey8: pixels 0-3 of each chunk in `lo`, 4-7 in `hi`.
+__attribute__((target("avx2"), always_inline)) inline void load_chunk_pair(const std::uint8_t* row, int c0, int c1,
+                                                                         __m256i& lo, __m256i& hi) {
+  const __m256i a = _mm256_cvtepu8_epi16(_mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + c0)),
+                                                           _mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + c1))));
+  const __m256i b = _mm256_cvtepu8_epi16(_mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + c0 + 1)),
+                                                           _mm_loadl_epi64(reinterpret_cast<const __m128i*>(row + c1 + 1))));
+  lo = _mm256_unpacklo_epi16(a, b);
+  hi = _mm256_unpackhi_epi16(a, b);
+}
+
+int packed_pair(int w0, int w1) {
+  return static_cast<int>((static_cast<std::uint32_t>(w1) << 16) | (static_cast<std::uint32_t>(w0) & 0xFFFFu));
+}
+
+// mismatch_sse2_chunks with chunks 2p and 2p + 1 in the low and high halves of one register
+// (_mm256_unpack*, madd and packs work within each half, so each half is one chunk's SSE2
+// arithmetic); an odd last chunk runs in 128 bits. The same integers, so the same sums.
+template <bool kAbsolute, int kChunks>
+__attribute__((target("avx2"))) MismatchSums mismatch_avx2_chunks(const cv::Mat& next, int x0, int y0, const Weights& w,
+                                                                  const WindowLayout& layout, const Patch& patch,
+                                                                  int chunks) {
+  const int n = kChunks > 0 ? kChunks : chunks;
+  const int pairs = n / 2;
+  const bool odd = n % 2 != 0;
+  const __m256i w_top = _mm256_set1_epi32(packed_pair(w.w00, w.w01));
+  const __m256i w_bottom = _mm256_set1_epi32(packed_pair(w.w10, w.w11));
+  const __m256i round = _mm256_set1_epi32(1 << (kGreyShift - 1));
+  const __m128i w_top1 = _mm256_castsi256_si128(w_top), w_bottom1 = _mm256_castsi256_si128(w_bottom);
+  const __m128i zero1 = _mm_setzero_si128();
+  // Each lane takes one madd per row and pair (at most 2 * 8161 * 4081 < 2^31 / 31).
+  const int rows_per_flush = std::max(1, 31 / std::max(pairs, 1));
+  const std::ptrdiff_t step = static_cast<std::ptrdiff_t>(next.step[0]);
+  const int* starts = layout.chunk_start.data();
+  const std::int16_t* counted = layout.counted.data();
+  PatchCursor at_row(patch, layout);
+
+  constexpr int kMaxPairs = kChunks > 0 ? (kChunks / 2 > 0 ? kChunks / 2 : 1) : kMaxChunks / 2;
+  __m256i pairs_lo[kMaxPairs], pairs_hi[kMaxPairs];
+  __m128i last_lo = zero1, last_hi = zero1;
+  const std::uint8_t* row = grey_row(next, y0) + x0;
+  for (int p = 0; p < pairs; ++p) load_chunk_pair(row, starts[2 * p], starts[2 * p + 1], pairs_lo[p], pairs_hi[p]);
+  if (odd) load_pixel_pairs(row, starts[n - 1], last_lo, last_hi);
+
+  MismatchSums sums;
+  __m256i sx = _mm256_setzero_si256(), sy = _mm256_setzero_si256();
+  __m128i sx1 = zero1, sy1 = zero1;
+  for (int y = 0; y < layout.side; ++y) {
+    row += step;
+    for (int p = 0; p < pairs; ++p) {
+      __m256i below_lo, below_hi;
+      load_chunk_pair(row, starts[2 * p], starts[2 * p + 1], below_lo, below_hi);
+      __m256i lo = _mm256_add_epi32(_mm256_madd_epi16(pairs_lo[p], w_top), _mm256_madd_epi16(below_lo, w_bottom));
+      __m256i hi = _mm256_add_epi32(_mm256_madd_epi16(pairs_hi[p], w_top), _mm256_madd_epi16(below_hi, w_bottom));
+      pairs_lo[p] = below_lo;
+      pairs_hi[p] = below_hi;
+      lo = _mm256_srai_epi32(_mm256_add_epi32(lo, round), kGreyShift);
+      hi = _mm256_srai_epi32(_mm256_add_epi32(hi, round), kGreyShift);
+      const int at = 2 * p * kChunk;
+      const __m256i diff = _mm256_sub_epi16(_mm256_packs_epi32(lo, hi),
+                                            _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at_row.grey + at)));
+      if constexpr (kAbsolute) {
+        sx = _mm256_add_epi32(sx, _mm256_madd_epi16(_mm256_abs_epi16(diff),
+                                                    _mm256_loadu_si256(reinterpret_cast<const __m256i*>(counted + at))));
+      } else {
+        sx = _mm256_add_epi32(sx, _mm256_madd_epi16(diff, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at_row.dx + at))));
+        sy = _mm256_add_epi32(sy, _mm256_madd_epi16(diff, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at_row.dy + at))));
+      }
+    }
+    if (odd) {
+      const int at = (n - 1) * kChunk;
+      mismatch_chunk_sse2<kAbsolute>(last_lo, last_hi, row, starts[n - 1], w_top1, w_bottom1, at_row.grey + at, at_row.dx + at, at_row.dy + at,
+                                     counted + at, sx1, sy1);
+    }
+    at_row.next_row();
+    if ((y + 1) % rows_per_flush == 0 || y + 1 == layout.side) {
+      sums.x += lane_sum256(sx) + lane_sum(sx1);
+      if constexpr (!kAbsolute) sums.y += lane_sum256(sy) + lane_sum(sy1);
+      sx = sy = _mm256_setzero_si256();
+      sx1 = sy1 = zero1;
+    }
   }
+  return sums;
 }
 
 #endif
 
-bool use_simd(const LkTrackParams& params, const WindowLayout& layout) {
+// The kernels a call runs: every one gives the same sums, so this only decides the speed.
+enum class Kernels { scalar, sse2, avx2 };
+
+Kernels kernels_for(const LkTrackParams& params, const WindowLayout& layout) {
+  if (params.kernels == LkKernels::scalar || layout.chunk_start.empty()) return Kernels::scalar;
+#if defined(MITE_LK_AVX2)
+  if (params.kernels == LkKernels::fastest && __builtin_cpu_supports("avx2")) return Kernels::avx2;
+#endif
 #if defined(__SSE2__)
-  return params.simd && !layout.chunk_start.empty();
+  return Kernels::sse2;
 #else
-  (void)params;
-  (void)layout;
-  return false;
+  return Kernels::scalar;
 #endif
 }
 
 GradientSums extract_patch(const cv::Mat& image, const cv::Mat& derivative, int x0, int y0, const Weights& w,
-                           const WindowLayout& layout, Patch& patch, bool simd) {
+                           const WindowLayout& layout, Patch& patch, Kernels kernels) {
 #if defined(__SSE2__)
-  if (simd) return extract_patch_sse2(image, derivative, x0, y0, w, layout, patch);
+  if (kernels != Kernels::scalar) return extract_patch_sse2(image, derivative, x0, y0, w, layout, patch);
 #endif
-  (void)simd;
+  (void)kernels;
   return extract_patch_scalar(image, derivative, x0, y0, w, layout, patch);
 }
 
 MismatchSums mismatch(const cv::Mat& next, int x0, int y0, const Weights& w, const WindowLayout& layout,
-                      const Patch& patch, bool absolute, bool simd) {
-#if defined(__SSE2__)
-  if (simd) return absolute ? mismatch_sse2<true>(next, x0, y0, w, layout, patch) : mismatch_sse2<false>(next, x0, y0, w, layout, patch);
+                      const Patch& patch, bool absolute, Kernels kernels) {
+  if (kernels == Kernels::scalar) return mismatch_scalar(next, x0, y0, w, layout, patch, absolute);
+  const int chunks = static_cast<int>(layout.chunk_start.size());
+  return by_chunk_count(chunks, [&](auto n) {
+    constexpr int kChunks = decltype(n)::value;
+#if defined(MITE_LK_AVX2)
+    if (kernels == Kernels::avx2) {
+      return absolute ? mismatch_avx2_chunks<true, kChunks>(next, x0, y0, w, layout, patch, chunks)
+                      : mismatch_avx2_chunks<false, kChunks>(next, x0, y0, w, layout, patch, chunks);
+    }
 #endif
-  (void)simd;
-  return mismatch_scalar(next, x0, y0, w, layout, patch, absolute);
+#if defined(__SSE2__)
+    return absolute ? mismatch_sse2_chunks<true, kChunks>(next, x0, y0, w, layout, patch, chunks)
+                    : mismatch_sse2_chunks<false, kChunks>(next, x0, y0, w, layout, patch, chunks);
+#else
+    return mismatch_scalar(next, x0, y0, w, layout, patch, absolute);
+#endif
+  });
 }
 
 void require_border(const cv::Mat& level, int window, const char* what, int index) {
@@ -420,7 +565,7 @@ LkTracks track_pyramidal_lk(const std::vector<cv::Mat>& previous_pyramid, const 
   const double epsilon_squared = epsilon * epsilon;
   const cv::Point2f half_window((side - 1) * 0.5f, (side - 1) * 0.5f);
   const WindowLayout layout = window_layout(side);
-  const bool simd = use_simd(params, layout);
+  const Kernels kernels = kernels_for(params, layout);
   Patch patch;
   patch.resize(layout);
 
@@ -454,7 +599,7 @@ LkTracks track_pyramidal_lk(const std::vector<cv::Mat>& previous_pyramid, const 
       }
       const GradientSums g =
           extract_patch(image, derivative, x0, y0, bilinear_weights(corner.x - static_cast<float>(x0), corner.y - static_cast<float>(y0)),
-                        layout, patch, simd);
+                        layout, patch, kernels);
       const float a11 = static_cast<float>(g.xx) * kSumScale;
       const float a12 = static_cast<float>(g.xy) * kSumScale;
       const float a22 = static_cast<float>(g.yy) * kSumScale;
@@ -477,7 +622,7 @@ LkTracks track_pyramidal_lk(const std::vector<cv::Mat>& previous_pyramid, const 
         }
         const MismatchSums m = mismatch(next, jx, jy,
                                         bilinear_weights(position.x - static_cast<float>(jx), position.y - static_cast<float>(jy)),
-                                        layout, patch, false, simd);
+                                        layout, patch, false, kernels);
         const float b1 = static_cast<float>(m.x) * kSumScale;
         const float b2 = static_cast<float>(m.y) * kSumScale;
         const cv::Point2f delta((a12 * b2 - a22 * b1) * determinant, (a12 * b1 - a11 * b2) * determinant);
@@ -500,7 +645,7 @@ LkTracks track_pyramidal_lk(const std::vector<cv::Mat>& previous_pyramid, const 
           continue;
         }
         const MismatchSums e = mismatch(next, ex, ey, bilinear_weights(end.x - static_cast<float>(ex), end.y - static_cast<float>(ey)),
-                                        layout, patch, true, simd);
+                                        layout, patch, true, kernels);
         tracks.error[i] = static_cast<float>(e.x) / static_cast<float>(32 * side * side);
       }
     }

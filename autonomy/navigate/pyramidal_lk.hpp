@@ -5,20 +5,23 @@
 //
 // Why mite has its own: OpenCV 4.6 works through a window row eight pixels at a time and the
 // rest one by one, so a 15-wide window costs twice a 16-wide one. Here every row runs in
-// eight-pixel SIMD chunks, the last chunk overlapping the one before it with the repeated
+// eight-pixel SIMD chunks (SSE2, and two chunks at a time with AVX2 where the CPU has it for
+// the search iterations), the last chunk overlapping the one before it with the repeated
 // columns masked, so every window side costs its chunks and nothing more.
 //
 // The arithmetic is OpenCV's (14-bit fixed-point bilinear weights, grey levels in 1/32 units,
 // Scharr derivatives from the pyramid), except that the window sums (the gradient matrix, the
 // mismatch vector and the patch error) are summed exactly in integers, where OpenCV adds them
 // in floats in an order that depends on its SIMD width. So the result does not depend on the
-// kernel either: the SIMD and the scalar kernels give the very same bits (tested), and it
+// kernel either: the AVX2, SSE2 and scalar kernels give the very same bits (tested), and it
 // agrees with OpenCV's to the rounding of those float sums.
 #include <opencv2/core.hpp>
 
 #include <vector>
 
 namespace mite::navigate {
+
+enum class LkKernels { fastest, sse2, scalar };
 
 struct LkTrackParams {
   int window = 21;         // square window side, pixels, 3 to 101
@@ -27,8 +30,9 @@ struct LkTrackParams {
   // A point whose window's gradient matrix has a smaller eigenvalue (per pixel, in OpenCV's
   // units) is lost: its patch has no texture to track.
   float min_eigenvalue = 1e-4f;
-  // false runs the scalar kernels: the same results, slower; for tests and for checking.
-  bool simd = true;
+  // Which kernels run: the fastest this CPU has (AVX2 where present, else SSE2), SSE2, or the
+  // scalar reference. All give the same results; the choice is for tests and for checking.
+  LkKernels kernels = LkKernels::fastest;
 };
 
 struct LkTracks {

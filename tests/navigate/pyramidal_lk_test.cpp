@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "autonomy/navigate/pyramidal_lk.hpp"
@@ -56,33 +57,40 @@ std::vector<cv::Mat> pyramid_of(const cv::Mat& image, int window, int levels) {
   return pyramid;
 }
 
-LkTracks track(const Frames& f, int window, int levels, bool simd) {
+LkTracks track(const Frames& f, int window, int levels, LkKernels kernels) {
   LkTrackParams params;
   params.window = window;
-  params.simd = simd;
+  params.kernels = kernels;
   return track_pyramidal_lk(pyramid_of(f.previous, window, levels), pyramid_of(f.next, window, levels), grid_points(),
                             levels, params);
 }
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// Every point's position, flag and error, bit for bit.
+void expect_same_tracks(const LkTracks& a, const LkTracks& b, const std::string& what) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    ASSERT_EQ(a.found[i], b.found[i]) << what << ", point " << i;
+    ASSERT_TRUE(same_bits(a.points[i].x, b.points[i].x) && same_bits(a.points[i].y, b.points[i].y)) << what << ", point " << i;
+    ASSERT_TRUE(same_bits(a.error[i], b.error[i])) << what << ", point " << i;
+  }
+}
+
+std::size_t found_count(const LkTracks& t) { return static_cast<std::size_t>(std::count(t.found.begin(), t.found.end(), 1)); }
+
+// The fastest kernels (AVX2 where the CPU has it) and SSE2 against the scalar reference.
 TEST(PyramidalLk, SimdAndScalarKernelsGiveTheSameBits) {
   for (double sigma : {0.0, 8.0}) {
     const Frames f = room_frames(sigma);
-    // Under 8 (scalar only), multiples of 8, sides whose last chunk overlaps, and the widest.
+    // Under 8 (scalar only), multiples of 8, sides whose last chunk overlaps, odd and even
+    // chunk counts, and the widest.
     for (int window : {3, 7, 8, 9, 15, 16, 21, 24, 31, 40, 101}) {
-      const LkTracks simd = track(f, window, 2, true);
-      const LkTracks scalar = track(f, window, 2, false);
-      ASSERT_EQ(simd.points.size(), scalar.points.size());
-      std::size_t found = 0;
-      for (std::size_t i = 0; i < simd.points.size(); ++i) {
-        ASSERT_EQ(simd.found[i], scalar.found[i]) << "window " << window << ", point " << i;
-        ASSERT_TRUE(same_bits(simd.points[i].x, scalar.points[i].x) && same_bits(simd.points[i].y, scalar.points[i].y))
-            << "window " << window << ", point " << i;
-        ASSERT_TRUE(same_bits(simd.error[i], scalar.error[i])) << "window " << window << ", point " << i;
-        found += simd.found[i];
-      }
-      EXPECT_GT(found, simd.points.size() / 2) << "window " << window;  // the comparison covered real tracks
+      const LkTracks scalar = track(f, window, 2, LkKernels::scalar);
+      const std::string what = "window " + std::to_string(window) + ", sigma " + std::to_string(sigma);
+      expect_same_tracks(track(f, window, 2, LkKernels::fastest), scalar, what + ", fastest");
+      expect_same_tracks(track(f, window, 2, LkKernels::sse2), scalar, what + ", sse2");
+      EXPECT_GT(found_count(scalar), scalar.points.size() / 2) << what;  // the comparison covered real tracks
     }
   }
 }
@@ -102,16 +110,10 @@ TEST(PyramidalLk, ExtremeImagesDoNotOverflowTheSimdSums) {
     }
   }
   for (int window : {31, 40, 64, 101}) {
-    const LkTracks simd = track(f, window, 0, true);
-    const LkTracks scalar = track(f, window, 0, false);
-    std::size_t found = 0;
-    for (std::size_t i = 0; i < simd.points.size(); ++i) {
-      ASSERT_EQ(simd.found[i], scalar.found[i]) << "window " << window << ", point " << i;
-      ASSERT_TRUE(same_bits(simd.points[i].x, scalar.points[i].x) && same_bits(simd.points[i].y, scalar.points[i].y))
-          << "window " << window << ", point " << i;
-      found += simd.found[i];
-    }
-    EXPECT_GT(found, 0u) << "window " << window;
+    const LkTracks scalar = track(f, window, 0, LkKernels::scalar);
+    expect_same_tracks(track(f, window, 0, LkKernels::fastest), scalar, "window " + std::to_string(window) + ", fastest");
+    expect_same_tracks(track(f, window, 0, LkKernels::sse2), scalar, "window " + std::to_string(window) + ", sse2");
+    EXPECT_GT(found_count(scalar), 0u) << "window " << window;
   }
 }
 
@@ -121,7 +123,7 @@ TEST(PyramidalLk, AgreesWithOpenCvToTheRoundingOfItsFloatSums) {
     for (int window : {8, 15, 16, 21}) {
       const int levels = 2;
       const std::vector<cv::Point2f> points = grid_points();
-      const LkTracks ours = track(f, window, levels, true);
+      const LkTracks ours = track(f, window, levels, LkKernels::fastest);
       std::vector<cv::Point2f> theirs;
       std::vector<unsigned char> status;
       std::vector<float> error;
