@@ -1,6 +1,7 @@
 add_library(mite_sim
   time.cpp
   random.cpp
+  normal_ziggurat.cpp
   event_queue.cpp
   trace.cpp
   sha256.cpp

@@ -21,10 +21,6 @@ std::uint64_t fnv1a64(std::string_view text) {
   return h;
 }
 
-namespace {
-inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-}  // namespace
-
 RandomStream::RandomStream(std::uint64_t seed, std::string_view name) {
   // Mix seed and name through SplitMix64 so that nearby seeds and similar names decorrelate.
   std::uint64_t sm = seed;
@@ -32,18 +28,6 @@ RandomStream::RandomStream(std::uint64_t seed, std::string_view name) {
   std::uint64_t state = seed_mix ^ fnv1a64(name);
   for (auto& word : s_) word = splitmix64(state);
   if ((s_[0] | s_[1] | s_[2] | s_[3]) == 0) s_[0] = 1;  // xoshiro must not start all-zero
-}
-
-std::uint64_t RandomStream::next_u64() {
-  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
 }
 
 double RandomStream::uniform01() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }

@@ -3,6 +3,7 @@
 // so adding a consumer never shifts another's draws. The generator is xoshiro256** seeded
 // through SplitMix64; every distribution is our own code, because the standard library's
 // distributions are allowed to differ between implementations.
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -20,7 +21,20 @@ class RandomStream {
   // The stream for `name` under `seed`; the same pair always gives the same sequence.
   RandomStream(std::uint64_t seed, std::string_view name);
 
-  std::uint64_t next_u64();
+  // xoshiro256**. Defined here, inline, so that samplers in other files that call it once a
+  // value (sim/normal_ziggurat.cpp: one per camera pixel) can keep the state in registers; out
+  // of line, the call and the state's loads and stores cost as much as the generator itself.
+  std::uint64_t next_u64() {
+    const std::uint64_t result = std::rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = std::rotl(s_[3], 45);
+    return result;
+  }
   // Uniform in [0, 1) with 53 random bits.
   double uniform01();
   // Uniform in [lo, hi).
