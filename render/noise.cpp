@@ -1,5 +1,7 @@
 #include "render/noise.hpp"
 
+#include "sim/normal_ziggurat.hpp"
+
 #include <algorithm>
 #include <array>
 #include <span>
@@ -18,22 +20,28 @@ std::uint8_t quantise(double value) {
 }
 
 // Calls visit(i, draws) for pixels i = 0 .. count-1, where draws points at the pixel's
-// draws_per_pixel standard normals, drawn from `stream` in pixel order, in chunks.
+// draws_per_pixel standard normals, drawn from `stream` by `sampler` in pixel order, in chunks.
 template <typename Visit>
-void with_normals_per_pixel(std::size_t count, std::size_t draws_per_pixel, sim::RandomStream& stream, Visit visit) {
+void with_normals_per_pixel(std::size_t count, std::size_t draws_per_pixel, NormalSampler sampler,
+                            sim::RandomStream& stream, Visit visit) {
   constexpr std::size_t kChunk = 512;
   std::array<double, 2 * kChunk> draws;
   for (std::size_t start = 0; start < count; start += kChunk) {
     const std::size_t n = std::min(kChunk, count - start);
-    stream.fill_normal(std::span<double>(draws.data(), n * draws_per_pixel));
+    const std::span<double> chunk(draws.data(), n * draws_per_pixel);
+    if (sampler == NormalSampler::ziggurat) {
+      sim::fill_normal_ziggurat(stream, chunk);
+    } else {
+      stream.fill_normal(chunk);
+    }
     for (std::size_t k = 0; k < n; ++k) visit(start + k, draws.data() + k * draws_per_pixel);
   }
 }
 
 // pixel += sigma * a standard normal, each pixel in order.
-void add_normals(Image& image, double sigma, sim::RandomStream& stream) {
+void add_normals(Image& image, double sigma, NormalSampler sampler, sim::RandomStream& stream) {
   std::uint8_t* pixels = image.pixels.data();
-  with_normals_per_pixel(image.pixels.size(), 1, stream, [pixels, sigma](std::size_t i, const double* draw) {
+  with_normals_per_pixel(image.pixels.size(), 1, sampler, stream, [pixels, sigma](std::size_t i, const double* draw) {
     pixels[i] = quantise(pixels[i] + sigma * *draw);
   });
 }
@@ -113,10 +121,10 @@ void apply_noise(Image& image, const NoiseParams& params, NoiseState& state,
   const bool use_shot = params.electrons_per_level > 0.0;
   const bool use_read = read_sigma > 0.0;
   if (!use_pattern && !use_shot && !use_read) return;
-  if (!use_pattern && !use_shot) return add_normals(image, read_sigma, stream);  // the common case, one draw a pixel
+  if (!use_pattern && !use_shot) return add_normals(image, read_sigma, params.sampler, stream);  // the common case, one draw a pixel
   // Per pixel, in this order: shot noise's draw, then read noise's.
   const std::size_t draws_per_pixel = (use_shot ? 1 : 0) + (use_read ? 1 : 0);
-  with_normals_per_pixel(image.pixels.size(), draws_per_pixel, stream, [&](std::size_t i, const double* draw) {
+  with_normals_per_pixel(image.pixels.size(), draws_per_pixel, params.sampler, stream, [&](std::size_t i, const double* draw) {
     double value = image.pixels[i];
     if (use_pattern) value = value * state.pattern.gain[i] + state.pattern.offset[i];
     if (use_shot) value += std::sqrt(std::max(value, 0.0) / params.electrons_per_level) * *draw++;
@@ -125,12 +133,12 @@ void apply_noise(Image& image, const NoiseParams& params, NoiseState& state,
   });
 }
 
-void add_gaussian_noise(Image& image, double sigma, sim::RandomStream& stream) {
+void add_gaussian_noise(Image& image, double sigma, sim::RandomStream& stream, NormalSampler sampler) {
   check_grey(image);
   if (!(sigma >= 0.0 && std::isfinite(sigma)))
     throw std::invalid_argument("noise: gaussian_sigma: expected a number >= 0, got " +
                                 format_number(sigma));
-  add_normals(image, sigma, stream);
+  add_normals(image, sigma, sampler, stream);
 }
 
 }  // namespace mite::render

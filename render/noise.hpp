@@ -32,7 +32,13 @@ RandomWalkState start_random_walk(const RandomWalkParams& params);
 double step_random_walk(RandomWalkState& state, const RandomWalkParams& params,
                         sim::RandomStream& stream);
 
+// How the per-frame noise draws its standard normals: the ziggurat method (sim/normal_ziggurat.hpp,
+// about 4x faster) or the polar method of RandomStream::normal(). The same distribution, other
+// values; the navigation experiments of docs/RESULTS.md pin the polar method, which drew them.
+enum class NormalSampler { ziggurat, polar };
+
 struct NoiseParams {
+  NormalSampler sampler = NormalSampler::ziggurat;
   // Static i.i.d. Gaussian read noise (grey levels); unused while the random walk is enabled.
   double gaussian_sigma = 0.0;
   RandomWalkParams random_walk;
@@ -76,6 +82,7 @@ void apply_noise(Image& image, const NoiseParams& params, NoiseState& state,
                  sim::RandomStream& stream);
 
 // Static i.i.d. Gaussian noise alone: clean + sigma * N(0, 1), rounded and clipped.
-void add_gaussian_noise(Image& image, double sigma, sim::RandomStream& stream);
+void add_gaussian_noise(Image& image, double sigma, sim::RandomStream& stream,
+                        NormalSampler sampler = NormalSampler::ziggurat);
 
 }  // namespace mite::render

@@ -68,6 +68,8 @@ std::optional<CameraSetup> read_camera(ObjectReader o, const robots::CameraMount
 
   ObjectReader n = o.object("noise");
   auto& noise = c.config.noise;
+  noise.sampler = n.choice("sampler", "ziggurat", {"ziggurat", "polar"}) == "polar" ? render::NormalSampler::polar
+                                                                                  : render::NormalSampler::ziggurat;
   noise.gaussian_sigma = n.number("gaussian_sigma", 0.0, Range::closed(0.0, 255.0));
   ObjectReader w = n.object("random_walk");
   noise.random_walk.enabled = w.boolean("enabled", w.present());

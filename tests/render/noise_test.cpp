@@ -2,6 +2,7 @@
 // fixed-pattern behaviour, and that every draw comes from the given stream.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/noise.hpp"
@@ -26,16 +27,36 @@ Moments moments_of_difference(const Image& noisy, std::uint8_t clean) {
 }
 
 TEST(StaticGaussian, MeanAndStandardDeviationOverManyPixels) {
-  for (double sigma : {2.0, 10.0, 25.0}) {
-    Image image = make_image(256, 256, 1, 128);  // mid-grey: 25 sigma clips almost nothing
-    sim::RandomStream stream(11, "test/noise");
-    add_gaussian_noise(image, sigma, stream);
-    const Moments m = moments_of_difference(image, 128);
-    // 65536 samples: the mean's standard error is sigma / 256. Rounding to integers adds
-    // variance 1/12.
-    EXPECT_NEAR(m.mean, 0.0, 4.0 * sigma / 256.0 + 0.01) << sigma;
-    EXPECT_NEAR(m.stddev, std::sqrt(sigma * sigma + 1.0 / 12.0), 0.02 * sigma) << sigma;
+  for (NormalSampler sampler : {NormalSampler::ziggurat, NormalSampler::polar}) {
+    for (double sigma : {2.0, 10.0, 25.0}) {
+      Image image = make_image(256, 256, 1, 128);  // mid-grey: 25 sigma clips almost nothing
+      sim::RandomStream stream(11, "test/noise");
+      add_gaussian_noise(image, sigma, stream, sampler);
+      const Moments m = moments_of_difference(image, 128);
+      // 65536 samples: the mean's standard error is sigma / 256. Rounding to integers adds
+      // variance 1/12.
+      EXPECT_NEAR(m.mean, 0.0, 4.0 * sigma / 256.0 + 0.01) << sigma;
+      EXPECT_NEAR(m.stddev, std::sqrt(sigma * sigma + 1.0 / 12.0), 0.02 * sigma) << sigma;
+    }
   }
+}
+
+// The polar sampler is RandomStream::normal()'s sequence (the draws the experiments pinned to
+// it were made with); the ziggurat, the default, draws other values from the same stream.
+TEST(StaticGaussian, ThePolarSamplerDrawsRandomStreamNormalsAndTheZigguratOthers) {
+  const double sigma = 7.0;
+  Image polar = make_image(64, 64, 1, 120);
+  Image ziggurat = polar;
+  Image by_hand = polar;
+  sim::RandomStream s1(3, "cam"), s2(3, "cam"), s3(3, "cam");
+  add_gaussian_noise(polar, sigma, s1, NormalSampler::polar);
+  add_gaussian_noise(ziggurat, sigma, s2, NormalSampler::ziggurat);
+  for (std::uint8_t& p : by_hand.pixels) {
+    p = static_cast<std::uint8_t>(std::clamp(std::floor(p + sigma * s3.normal() + 0.5), 0.0, 255.0));
+  }
+  EXPECT_EQ(polar.pixels, by_hand.pixels);
+  EXPECT_NE(ziggurat.pixels, polar.pixels);
+  EXPECT_EQ(NoiseParams{}.sampler, NormalSampler::ziggurat);
 }
 
 TEST(StaticGaussian, ApplyNoiseMatchesAddGaussianNoise) {
