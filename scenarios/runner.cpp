@@ -312,12 +312,12 @@ void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const E
 energy::ComputeWork classifier_work(const classify::FrameClassification& c) {
   energy::ComputeWork w;
   const auto precision = [&](const char* name) {
-    const auto it = c.network.macs_by_precision.find(name);
-    return it == c.network.macs_by_precision.end() ? std::int64_t{0} : it->second;
+    const auto it = c.network->macs_by_precision.find(name);
+    return it == c.network->macs_by_precision.end() ? std::int64_t{0} : it->second;
   };
   w.macs_fp32 = precision("f32");
   w.macs_int8 = precision("int8");
-  w.elementwise_ops = c.network.elementwise_total + c.resample_adds;
+  w.elementwise_ops = c.network->elementwise_total + c.resample_adds;
   return w;
 }
 

@@ -80,7 +80,7 @@ FrameClassification classify_frame(Classifier& classifier, const FrameView& fram
   for (std::int64_t i = 0; i < logits.numel(); ++i) sum += std::exp(logits[i] - peak);
   for (std::int64_t i = 0; i < logits.numel(); ++i) result.probabilities.push_back(static_cast<float>(std::exp(logits[i] - peak) / sum));
   if (classifier.counted_shape != input.shape()) {
-    classifier.counted = nn::count_model(*classifier.model, input.shape());
+    classifier.counted = std::make_shared<const nn::ModelCounts>(nn::count_model(*classifier.model, input.shape()));
     classifier.counted_shape = input.shape();
   }
   result.network = classifier.counted;

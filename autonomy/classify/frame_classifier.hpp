@@ -3,6 +3,7 @@
 // the network's input, normalise, forward. Takes plain pixels (row-major, interleaved channels,
 // the layout of render::Image) and returns the answer with what it cost in operations.
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -32,7 +33,9 @@ struct FrameClassification {
   std::int64_t label = -1;
   std::vector<float> logits;         // the network's output, one per class
   std::vector<float> probabilities;  // softmax of the logits
-  nn::ModelCounts network;           // MACs by precision, element-wise ops of the forward pass
+  // MACs by precision, element-wise ops of the forward pass (the classifier's counts for this
+  // input shape, shared with it)
+  std::shared_ptr<const nn::ModelCounts> network;
   std::int64_t pixels_read = 0;      // crop pixels x channels
   std::int64_t resample_adds = 0;    // one per pixel read, plus one scale per input value
 };

@@ -59,9 +59,10 @@ struct Classifier {
   std::int64_t content_size = 0;  // the training images' size inside the padded input (0 = all)
   // classify_frame's op counts for the last input shape it saw. They depend only on the layers
   // and the shape, and counting them again cost a fifth of the network's own forward pass.
-  // Whatever changes `model` clears it (quantize_classifier does).
+  // Whatever changes `model` clears it (quantize_classifier does). Shared, so that each
+  // result can hold it without copying its per-layer table.
   std::vector<std::int64_t> counted_shape;
-  nn::ModelCounts counted;
+  std::shared_ptr<const nn::ModelCounts> counted;
 };
 // Reads weights written by run_train_job (the spec comes from the file's metadata).
 Classifier load_classifier(const std::string& weights_path);

@@ -33,12 +33,22 @@ struct Weights {
   int w00, w01, w10, w11;
 };
 
+// Round to nearest, ties to even (as cvRound): cvtss2si in the default rounding mode, which is
+// what lrintf compiles to, without the call.
+int round_to_int(float x) {
+#if defined(__SSE2__)
+  return _mm_cvtss_si32(_mm_set_ss(x));
+#else
+  return static_cast<int>(std::lrint(x));
+#endif
+}
+
 Weights bilinear_weights(float a, float b) {
   constexpr float one = 1 << kWeightBits;
   Weights w{};
-  w.w00 = static_cast<int>(std::lrint((1.f - a) * (1.f - b) * one));
-  w.w01 = static_cast<int>(std::lrint(a * (1.f - b) * one));
-  w.w10 = static_cast<int>(std::lrint((1.f - a) * b * one));
+  w.w00 = round_to_int((1.f - a) * (1.f - b) * one);
+  w.w01 = round_to_int(a * (1.f - b) * one);
+  w.w10 = round_to_int((1.f - a) * b * one);
   w.w11 = (1 << kWeightBits) - w.w00 - w.w01 - w.w10;
   return w;
 }
@@ -235,13 +245,15 @@ GradientSums extract_patch_sse2(const cv::Mat& image, const cv::Mat& derivative,
                                 const WindowLayout& layout, Patch& patch) {
   const __m128i w_top = weight_pairs(w.w00, w.w01);
   const __m128i w_bottom = weight_pairs(w.w10, w.w11);
+  // A madd adds at most 2 * 4081^2 < 2^31 / 64 to a lane, so 64 chunk-rows fit in 32 bits
+  // before the lanes are added into 64-bit sums.
+  const int chunks = static_cast<int>(layout.chunk_start.size());
+  const int rows_per_flush = std::max(1, 64 / chunks);
   GradientSums sums;
+  __m128i sxx = _mm_setzero_si128(), sxy = _mm_setzero_si128(), syy = _mm_setzero_si128();
   for (int y = 0; y < layout.side; ++y) {
     const PatchRows rows = patch_rows(image, derivative, x0, y0 + y);
     const std::size_t row_at = static_cast<std::size_t>(y) * static_cast<std::size_t>(layout.lanes);
-    // One row's sums stay below 2^31 in 32-bit lanes: each madd adds at most 2 * 4080^2, and a
-    // row has at most 13 chunks.
-    __m128i sxx = _mm_setzero_si128(), sxy = _mm_setzero_si128(), syy = _mm_setzero_si128();
     for (std::size_t k = 0; k < layout.chunk_start.size(); ++k) {
       const int c = layout.chunk_start[k];
       const std::size_t at = row_at + k * kChunk;
@@ -266,9 +278,12 @@ GradientSums extract_patch_sse2(const cv::Mat& image, const cv::Mat& derivative,
       sxy = _mm_add_epi32(sxy, _mm_madd_epi16(gx, gy));
       syy = _mm_add_epi32(syy, _mm_madd_epi16(gy, gy));
     }
-    sums.xx += lane_sum(sxx);
-    sums.xy += lane_sum(sxy);
-    sums.yy += lane_sum(syy);
+    if ((y + 1) % rows_per_flush == 0 || y + 1 == layout.side) {
+      sums.xx += lane_sum(sxx);
+      sums.xy += lane_sum(sxy);
+      sums.yy += lane_sum(syy);
+      sxx = sxy = syy = _mm_setzero_si128();
+    }
   }
   return sums;
 }

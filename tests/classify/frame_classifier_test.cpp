@@ -50,7 +50,8 @@ TEST(FrameClassifier, ReportsLabelProbabilitiesAndCosts) {
   EXPECT_NEAR(total, 1.0f, 1e-5);
   EXPECT_GE(r.label, 0);
   EXPECT_EQ(r.pixels_read, 40 * 40);
-  EXPECT_EQ(r.network.macs, nn::count_model(*c.model, {1, 1, 32, 32}).macs);
+  ASSERT_NE(r.network, nullptr);
+  EXPECT_EQ(r.network->macs, nn::count_model(*c.model, {1, 1, 32, 32}).macs);
 }
 
 }  // namespace
