@@ -235,9 +235,17 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
   for (std::size_t i = 0; i < robots.size(); ++i) {
     ObjectReader r = robots.object(i);
     RobotConfig robot;
+    const std::size_t problems_before_kind = problems.messages.size();
     robot.kind = r.required_choice("kind", {"body", "walker", "quadrotor", "rig"});
+    const bool kind_known = problems.messages.size() == problems_before_kind;
     robot.name = r.string("name", "robot" + std::to_string(i));
     if (!usable_in_file_names(robot.name)) problems.add(r.path() + "/name", file_name_problem(robot.name));
+    if (r.present() && !kind_known) {
+      // Without its kind, the robot's other keys cannot be judged: a quadrotor's "command" is
+      // not an unknown key of a body. The kind's problem is reported alone.
+      c.robots.push_back(robot);
+      continue;
+    }
     const auto kind = robots::kind_from_name(robot.kind);  // nullopt for "body"
     const robots::DeviceParams devices = robots::default_devices(kind.value_or(robots::RobotKind::rig));
     if (robot.kind == "body") {

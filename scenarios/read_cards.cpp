@@ -9,16 +9,12 @@
 #include "autonomy/classify/datasets.hpp"
 #include "autonomy/classify/train_job.hpp"
 #include "render/image.hpp"
+#include "scenarios/input_paths.hpp"
 
 namespace mite::scenarios {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-std::string resolve(const std::string& base_dir, const std::string& file) {
-  const std::filesystem::path p(file);
-  return (p.is_absolute() ? p : std::filesystem::path(base_dir) / p).string();
-}
 
 // The first images of a dataset's test split, read once per process and extended when a card
 // asks for an image beyond them; only the prefix a scenario uses is read (load_idx_prefix).
@@ -83,11 +79,12 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
     if (from_file == (index >= 0)) {
       problems.add(image.path(), "expected either {\"index\"} (a dataset test image) or {\"file\"} (a PNG)");
     } else if (from_file) {
-      try {
-        c.image = std::make_shared<const render::Image>(render::read_image(resolve(base_dir, file), 1));
-      } catch (const std::exception& e) {
-        problems.add(image.path() + "/file", e.what());
-      }
+      const std::string path = resolve_input_path(base_dir, file);
+      if (input_file_exists(problems, image.path() + "/file", file, path)) try {
+          c.image = std::make_shared<const render::Image>(render::read_image(path, 1));
+        } catch (const std::exception& e) {
+          problems.add(image.path() + "/file", e.what());
+        }
       if (label < 0) problems.add(o.path() + "/label", "missing: a card with an image file needs its true label");
       c.label = static_cast<int>(label);
     } else {
@@ -114,9 +111,12 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
 ClassifyConfig read_classify(ObjectReader& t, const std::string& base_dir, LoadedClassifiers& loaded,
                              Problems& problems) {
   ClassifyConfig c;
-  c.weights_path = resolve(base_dir, t.string("weights", ""));
+  const std::string weights = t.string("weights", "");
+  c.weights_path = resolve_input_path(base_dir, weights);
   if (!t.has("weights")) {
     problems.add(t.path() + "/weights", "missing: the classify task needs trained weights (weights.safetensors from mite train)");
+  } else if (!input_file_exists(problems, t.path() + "/weights", weights, c.weights_path)) {
+    // reported with the path it resolved to
   } else if (const auto refused = loaded.refused.find(c.weights_path); refused != loaded.refused.end()) {
     problems.add(t.path() + "/weights", refused->second);
   } else if (const auto known = loaded.by_path.find(c.weights_path); known != loaded.by_path.end()) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "autonomy/navigate/slipd_mask_io.hpp"
+#include "scenarios/input_paths.hpp"
 #include "scenarios/output_files.hpp"
 #include "scenarios/read_cards.hpp"
 
@@ -133,13 +134,12 @@ VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<C
     if (mask.empty()) {
       problems.add(t.path() + "/slipd_mask", "missing: the slipd detector needs a mask file (mite train writes one)");
     } else {
-      const std::filesystem::path path = std::filesystem::path(mask).is_absolute() ? std::filesystem::path(mask)
-                                                                                    : std::filesystem::path(base_dir) / mask;
-      try {
-        p.detector.slipd_mask = navigate::load_slipd_mask(path);
-      } catch (const std::exception& e) {
-        problems.add(t.path() + "/slipd_mask", e.what());
-      }
+      const std::string path = resolve_input_path(base_dir, mask);
+      if (input_file_exists(problems, t.path() + "/slipd_mask", mask, path)) try {
+          p.detector.slipd_mask = navigate::load_slipd_mask(path);
+        } catch (const std::exception& e) {
+          problems.add(t.path() + "/slipd_mask", e.what());
+        }
     }
   }
   p.min_tracked = static_cast<std::size_t>(t.integer("min_tracked", 0, 0, 1'000'000));

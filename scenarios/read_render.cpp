@@ -5,6 +5,7 @@
 
 #include "render/image.hpp"
 
+#include "scenarios/input_paths.hpp"
 #include "scenarios/read_robots.hpp"
 
 namespace mite::scenarios {
@@ -22,13 +23,12 @@ AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallbac
     if (file.empty()) {
       problems.add(o.path() + "/texture_file", "missing: texture \"file\" needs a texture_file (a PNG)");
     } else {
-      const std::filesystem::path path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
-                                                                                    : std::filesystem::path(base_dir) / file;
-      try {
-        a.image = std::make_shared<const render::Image>(render::read_image(path, 1));
-      } catch (const std::exception& e) {
-        problems.add(o.path() + "/texture_file", e.what());
-      }
+      const std::string path = resolve_input_path(base_dir, file);
+      if (input_file_exists(problems, o.path() + "/texture_file", file, path)) try {
+          a.image = std::make_shared<const render::Image>(render::read_image(path, 1));
+        } catch (const std::exception& e) {
+          problems.add(o.path() + "/texture_file", e.what());
+        }
     }
   }
   a.texture_period_m = o.number("texture_period_m", fallback.texture_period_m, Range::left_open(0.0, 1e3));

@@ -122,9 +122,15 @@ SweepSpec read_sweep_file(const std::string& path, const std::vector<SweepableCo
   ArrayReader axes = top.array("axes", 32);
   if (top.has("axes") && doc["axes"].is_array() && doc["axes"].empty()) problems.add("/axes", "expected a non-empty array");
   std::set<std::string> pointers;
+  std::vector<bool> axis_usable;  // its pointer and values are fine, so each value can be tried on the scenario
   for (std::size_t i = 0; i < axes.size(); ++i) {
     ObjectReader axis = axes.object(i);
-    if (!axis.present()) continue;
+    if (!axis.present()) {  // a placeholder keeps spec.axes[i] the file's /axes/i
+      spec.axes.emplace_back();
+      axis_usable.push_back(false);
+      continue;
+    }
+    const std::size_t axis_problems_before = problems.messages.size();
     const Json& node = doc["axes"][i];
     SweepAxis a;
     const bool has_pointer = axis.has("pointer");
@@ -148,6 +154,7 @@ SweepSpec read_sweep_file(const std::string& path, const std::vector<SweepableCo
       a.values = read_range(node["range"], axis.object("range"), problems);
     }
     axis.finish();
+    axis_usable.push_back(problems.messages.size() == axis_problems_before && !a.values.empty());
     spec.axes.push_back(std::move(a));
   }
 
@@ -196,34 +203,46 @@ SweepSpec read_sweep_file(const std::string& path, const std::vector<SweepableCo
       spec.metrics.push_back(m.get<std::string>());
   }
   top.finish();
-  if (!problems.empty()) throw InputError(problems.messages);
+  const bool axes_usable = std::find(axis_usable.begin(), axis_usable.end(), false) == axis_usable.end();
 
-  // The base scenario itself, then each axis value on its own (so a bad value is named by its
-  // place in the sweep file), then every combination (values that are fine alone may clash).
-  std::vector<std::string> scenario_issues = scenario_problems(spec.command, spec.scenario_path, {});
-  if (!scenario_issues.empty()) {
-    for (auto& p : scenario_issues) p = "/scenario (" + spec.scenario_path + "): " + p;
-    throw InputError(scenario_issues);
+  // Everything is reported at once: the sweep file's own problems, then the base scenario's,
+  // then each usable axis value on its own (so a bad value is named by its place in the sweep
+  // file), then every combination (values that are fine alone may clash). A value is not blamed
+  // for what the base scenario already gets wrong.
+  std::vector<std::string> base_issues;
+  if (!spec.scenario_path.empty()) base_issues = scenario_problems(spec.command, spec.scenario_path, {});
+  for (const auto& p : base_issues) problems.messages.push_back("/scenario (" + spec.scenario_path + "): " + p);
+  const bool base_ok = !spec.scenario_path.empty() && base_issues.empty();
+  if (base_ok) {
+    const SweepableCommand::Identity base = spec.command.load(spec.scenario_path, {});
+    spec.scenario_sha256 = base.sha256;
+    if (spec.seeds.empty()) spec.seeds.push_back(base.seed);
   }
-  const SweepableCommand::Identity base = spec.command.load(spec.scenario_path, {});
-  spec.scenario_sha256 = base.sha256;
-  if (spec.seeds.empty()) spec.seeds.push_back(base.seed);
 
-  std::size_t runs = spec.seeds.size();
+  std::size_t runs = std::max<std::size_t>(1, spec.seeds.size());
   for (const auto& a : spec.axes) {
-    runs *= a.values.size();
-    if (runs > kMaxSweepRuns)
-      throw InputError({"/axes: the sweep has more than " + std::to_string(kMaxSweepRuns) + " runs (axis values x seeds)"});
+    runs *= std::max<std::size_t>(1, a.values.size());
+    if (runs > kMaxSweepRuns) {
+      problems.add("/axes", "the sweep has more than " + std::to_string(kMaxSweepRuns) + " runs (axis values x seeds)");
+      break;
+    }
   }
-  std::vector<std::string> value_issues;
-  for (std::size_t i = 0; i < spec.axes.size(); ++i)
-    for (std::size_t k = 0; k < spec.axes[i].values.size(); ++k)
-      for (const auto& p : scenario_problems(spec.command, spec.scenario_path, {Override{spec.axes[i].pointer, spec.axes[i].values[k]}}))
-        value_issues.push_back("/axes/" + std::to_string(i) + "/values/" + std::to_string(k) + " (" +
-                               override_text(spec.axes[i], spec.axes[i].values[k]) + "): " + p);
-  if (!value_issues.empty()) throw InputError(value_issues);
+  if (runs > kMaxSweepRuns) throw InputError(problems.messages);  // too many combinations to try each
 
-  if (spec.axes.size() > 1) {
+  bool values_ok = true;
+  if (!spec.scenario_path.empty())
+    for (std::size_t i = 0; i < spec.axes.size(); ++i) {
+      if (!axis_usable[i]) continue;
+      for (std::size_t k = 0; k < spec.axes[i].values.size(); ++k)
+        for (const auto& p : scenario_problems(spec.command, spec.scenario_path, {Override{spec.axes[i].pointer, spec.axes[i].values[k]}})) {
+          if (std::find(base_issues.begin(), base_issues.end(), p) != base_issues.end()) continue;
+          values_ok = false;
+          problems.messages.push_back("/axes/" + std::to_string(i) + "/values/" + std::to_string(k) + " (" +
+                                      override_text(spec.axes[i], spec.axes[i].values[k]) + "): " + p);
+        }
+    }
+
+  if (base_ok && values_ok && axes_usable && spec.axes.size() > 1) {
     std::vector<std::size_t> at(spec.axes.size(), 0);
     for (;;) {
       std::vector<Override> overrides;
@@ -233,13 +252,13 @@ SweepSpec read_sweep_file(const std::string& path, const std::vector<SweepableCo
         if (i > 0) described += ' ';
         described += override_text(spec.axes[i], spec.axes[i].values[at[i]]);
       }
-      for (const auto& p : scenario_problems(spec.command, spec.scenario_path, overrides)) value_issues.push_back("/axes (" + described + "): " + p);
+      for (const auto& p : scenario_problems(spec.command, spec.scenario_path, overrides)) problems.messages.push_back("/axes (" + described + "): " + p);
       std::size_t i = spec.axes.size();
       while (i-- > 0 && ++at[i] == spec.axes[i].values.size()) at[i] = 0;
       if (i == static_cast<std::size_t>(-1)) break;
     }
-    if (!value_issues.empty()) throw InputError(value_issues);
   }
+  if (!problems.empty()) throw InputError(problems.messages);
   return spec;
 }
 

@@ -182,7 +182,8 @@ TEST(Cli, BadCameraInputIsRefusedWithItsPathOrFile) {
       {"/robots/0/camera/height=5000", "/robots/0/camera/height: expected an integer in [1, 4096], got 5000"},
       {"/robots/0/camera/noise/gaussian_sigma=-1", "/robots/0/camera/noise/gaussian_sigma: expected a number in [0, 255], got -1"},
       {"/robots/0/camera/noise/random_walk={\"limit\": -5}", "/robots/0/camera/noise/random_walk/limit: expected a number in [0, 255], got -5"},
-      {"/world/obstacles/0/appearance={\"texture_file\": \"missing.png\"}", "/world/obstacles/0/appearance/texture_file: image file"},
+      {"/world/obstacles/0/appearance={\"texture_file\": \"missing.png\"}",
+       "/world/obstacles/0/appearance/texture_file: no such file: missing.png (resolved against the scenario's folder to "},
       {"/robots/0/camera/horizontal_fov_deg=180", "/robots/0/camera/horizontal_fov_deg: expected a number in (0, 180), got 180"},
   };
   for (const auto& [set, expected] : cases) {

@@ -9,6 +9,7 @@
 
 #include "scenarios/json_reader.hpp"
 #include "scenarios/load.hpp"
+#include "tests/support/process.hpp"
 
 using namespace mite::scenarios;
 
@@ -102,6 +103,45 @@ TEST(Load, WeightsThatCannotBeReadAreRefusedForEveryTaskNamingThem) {
     const std::string what = e.what();
     EXPECT_NE(what.find("/robots/0/tasks/0/weights"), std::string::npos) << what;
     EXPECT_NE(what.find("/robots/1/tasks/0/weights"), std::string::npos) << what;
+  }
+}
+
+// A misspelt kind is the robot's one problem: its other keys belong to the kind it meant, so
+// they are not unknown keys of some other kind.
+TEST(Load, ARobotOfAnUnknownKindIsReportedByItsKindAlone) {
+  try {
+    load_scenario_text(R"({"duration_s": 1, "robots": [{"kind": "quadrotr", "command": {"mode": "waypoints",
+      "waypoints": [{"t_s": 0, "position_m": [0, 0, 0.3]}]}, "imu": {"enabled": true}}]})", "t.json");
+    FAIL();
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_EQ(e.problems()[0], "/robots/0/kind: expected one of \"body\", \"walker\", \"quadrotor\", \"rig\", got \"quadrotr\" "
+                               "(did you mean \"quadrotor\"?)");
+  }
+}
+
+// A file a scenario names is read from the scenario's folder; when it is not there, the
+// message says where mite looked.
+TEST(Load, AMissingFileIsReportedWithThePathItResolvedTo) {
+  const std::string dir = std::filesystem::path(mite::testing::make_temp_dir("load_paths")).lexically_normal().string();
+  std::filesystem::create_directories(dir + "/scenes");
+  std::ofstream(dir + "/scenes/s.json") << R"({"duration_s": 1,
+    "world": {"ground": {"appearance": {"texture": "file", "texture_file": "textures/floor.png"}}},
+    "robots": [{"kind": "rig", "waypoints": [{"t_s": 0, "position_m": [0, 0, 0.1]}], "camera": {"width": 32, "height": 32},
+      "tasks": [{"kind": "classify", "weights": "../models/w.safetensors"}]}]})";
+  try {
+    load_scenario_file(dir + "/scenes/s.json");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/world/ground/appearance/texture_file: no such file: textures/floor.png (resolved against the scenario's "
+                        "folder to " + dir + "/scenes/textures/floor.png)"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("/robots/0/tasks/0/weights: no such file: ../models/w.safetensors (resolved against the scenario's folder to " +
+                        dir + "/models/w.safetensors)"),
+              std::string::npos)
+        << what;
   }
 }
 

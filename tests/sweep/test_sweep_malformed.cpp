@@ -159,5 +159,24 @@ TEST(MalformedSweepCorpus, ADirectoryIsNotASweepFile) {
   expect_refused(kCorpus, {kCorpus + ": is a directory, expected a sweep JSON file"}, "the corpus directory");
 }
 
+// A sweep file's own problems, the base scenario's and the axis values' are reported in one
+// round, not one after another as each is fixed.
+TEST(MalformedSweepAllAtOnce, TheFilesTheScenariosAndTheValuesProblemsComeTogether) {
+  const std::string dir = fs::path(make_temp_dir("sweep_at_once")).lexically_normal().string();
+  std::ofstream(dir + "/base.json") << R"({"name": "b", "duration_s": -1, "robots": [{"kind": "body", "radio": {"loss_probability": 0.1}}]})";
+  std::ofstream(dir + "/sweep.json") << R"({"scenario": "base.json", "seed": 3,
+    "axes": [{"pointer": "/robots/0/radio/loss_probability", "values": [0, 2]}]})";
+  const auto r = run_process({MITE_BINARY, "sweep", dir + "/sweep.json", "--out", dir + "/out"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const auto problems = problem_lines(r.err);
+  ASSERT_EQ(problems.size(), 3u) << r.err;
+  EXPECT_EQ(problems[0], "/seed: unknown key (did you mean \"seeds\"?)");
+  EXPECT_EQ(problems[1], "/scenario (" + dir + "/base.json): /duration_s: expected a number in (0, 10000000], got -1");
+  EXPECT_EQ(problems[2], "/axes/0/values/1 (/robots/0/radio/loss_probability=2): /robots/0/radio/loss_probability: expected a number in "
+                         "[0, 1), got 2")
+      << "the base scenario's own problem is not repeated for each value";
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
 }  // namespace
 }  // namespace mite::testing
