@@ -1,6 +1,7 @@
 #include "scenarios/cli.hpp"
 
 #include <atomic>
+#include <cctype>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -59,6 +60,16 @@ ScenarioConfig load(const ScenarioArgs& args) {
   if (!problems.empty()) throw InputError(problems);
   options.seed = args.seed;
   return load_scenario_file(args.path, options);
+}
+
+// A trace hash as `mite run` prints it and tests/golden/ holds it: 16 hex digits, in lower case.
+std::string expected_trace_hash(const std::string& text) {
+  std::string hash;
+  for (char c : text)
+    if (std::isxdigit(static_cast<unsigned char>(c))) hash += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (hash.size() != 16 || text.size() != 16)
+    throw InputError({"--expect-hash " + text + ": expected a trace hash of 16 hex digits (as `mite run` prints it, e.g. e529b832c1fb62f0)"});
+  return hash;
 }
 
 void print_problems(const InputError& e) {
@@ -153,7 +164,8 @@ int run_cli(int argc, char** argv) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   CLI::App app{"mite: a deterministic discrete-event simulator of millimetre-scale robots with energy accounting.\n"
                "Runs JSON scenarios headless and writes a report (report.json) per run.\n"
-               "Exit codes: 0 ok, 1 other error, 2 bad input, 3 simulation failure.",
+               "Exit codes: 0 ok, 1 other error, 2 bad input, 3 simulation failure, 4 results differ from\n"
+               "--expect-hash (run) or --expect-results (sweep), 130 interrupted.",
                "mite"};
   app.set_version_flag("--version", std::string("mite ") + build_info::version + " (" + build_info::build_type + ", " +
                                         build_info::compiler + ")");
@@ -176,6 +188,11 @@ int run_cli(int argc, char** argv) {
   run->add_flag("--profile", profile,
                 "Time each stage of the run (setup, physics, camera, visual odometry, label pass, classifier) by the "
                 "wall clock: a table after the summary and \"profile\" in report.json; the results do not change");
+  std::optional<std::string> expect_hash;
+  run->add_option("--expect-hash", expect_hash,
+                  "After the run (outputs written as usual), exit 4 unless its trace hash is HEX, the 16 hex digits "
+                  "`mite run` prints, e.g. from tests/golden/ (docs/DETERMINISM.md)")
+      ->type_name("HEX");
   std::optional<int> frames;
   run->add_option("--frames", frames, "Write the first N frames of every camera as PNG to OUT/frames/ROBOT/")
       ->check(CLI::Range(0, 100000));
@@ -313,6 +330,7 @@ int run_cli(int argc, char** argv) {
       return kExitOk;
     }
     if (*run) {
+      const std::string expected_hash = expect_hash ? expected_trace_hash(*expect_hash) : "";
       ScenarioConfig config = load(run_args);
       if (frames) config.outputs.frames = *frames;
       RunOptions options;
@@ -333,6 +351,15 @@ int run_cli(int argc, char** argv) {
       write_report_html(options.out_dir);
       print_summary(result);
       if (result.report.contains("profile")) std::printf("%s", profile_text(result.report["profile"]).c_str());
+      if (!expected_hash.empty()) {
+        const std::string hash = result.report["trace_hash"].get<std::string>();
+        if (hash != expected_hash) {
+          std::fprintf(stderr, "mite: trace hash %s differs from --expect-hash %s (the outputs are written)\n", hash.c_str(),
+                       expected_hash.c_str());
+          return kExitResultsDiffer;
+        }
+        std::printf("expected   trace hash matches --expect-hash\n");
+      }
       return kExitOk;
     }
   } catch (const InputError& e) {

@@ -11,6 +11,7 @@ add_library(mite_sweep
   run_pool.cpp
   summary.cpp
   summary_html.cpp
+  expected_results.cpp
   sweep_runner.cpp
   commands.cpp
 )

@@ -19,6 +19,7 @@ struct SweepArgs {
   std::size_t jobs = std::max(1u, std::thread::hardware_concurrency());
   bool resume = false;
   bool quiet = false;
+  std::string expect_results;
 };
 
 }  // namespace
@@ -39,6 +40,10 @@ std::vector<RegisteredCommand> add_sweep_commands(CLI::App& app, std::vector<Swe
       ->check(CLI::Range(1, 1024));
   sweep->add_flag("--resume", sweep_args->resume, "Finish a sweep started in --out: run only what results.jsonl lacks");
   sweep->add_flag("--quiet", sweep_args->quiet, "No progress line on stderr (it appears only on a terminal anyway)");
+  sweep->add_option("--expect-results", sweep_args->expect_results,
+                    "A results.jsonl recorded earlier: after the sweep, exit 4 (listing the runs that differ) unless every "
+                    "result line equals it (docs/DETERMINISM.md)")
+      ->type_name("FILE");
 
   auto report_dir = std::make_shared<std::string>();
   auto* report = app.add_subcommand("report", "Rebuild a run's report.html from its report.json, CSVs and frames "
@@ -49,7 +54,7 @@ std::vector<RegisteredCommand> add_sweep_commands(CLI::App& app, std::vector<Swe
       {sweep,
        [sweep_args, sweepable] {
          const SweepSpec spec = read_sweep_file(sweep_args->path, sweepable);
-         return run_sweep(spec, SweepOptions{sweep_args->out_dir, sweep_args->jobs, sweep_args->resume, sweep_args->quiet});
+         return run_sweep(spec, SweepOptions{sweep_args->out_dir, sweep_args->jobs, sweep_args->resume, sweep_args->quiet, sweep_args->expect_results});
        }},
       {report,
        [report_dir] {

@@ -1,6 +1,9 @@
 #include "scenarios/sweep/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <set>
 
 
@@ -139,6 +142,69 @@ std::string summary_csv(const ojson& summary) {
     }
     out += '\n';
   }
+  return out;
+}
+
+std::optional<double> constant_metric(const ojson& summary, const std::string& metric) {
+  std::optional<double> seen;
+  for (const auto& cell : summary["cells"]) {
+    const ojson& st = cell["metrics"][metric];
+    if (!st["min"].is_number()) continue;  // no numeric value in this cell
+    const double lo = st["min"].get<double>(), hi = st["max"].get<double>();
+    if (lo != hi || (seen && *seen != lo)) return std::nullopt;
+    seen = lo;
+  }
+  return seen;
+}
+
+namespace {
+
+// %.6g, as summary.html shows numbers; "-" for a missing one.
+std::string short_number(const ojson& v) {
+  if (!v.is_number()) return "-";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", v.get<double>());
+  return buf;
+}
+
+}  // namespace
+
+std::string summary_text(const ojson& summary) {
+  std::vector<std::string> varying, constant;
+  for (const auto& m : summary["metrics"])
+    (constant_metric(summary, m.get<std::string>()) ? constant : varying).push_back(m.get<std::string>());
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> header{"cell"};
+  for (const auto& a : summary["axes"]) header.push_back(a["pointer"].get<std::string>());
+  header.push_back("ok");
+  for (const auto& m : varying) header.push_back(m + " mean"), header.push_back("std");
+  rows.push_back(header);
+  for (const auto& cell : summary["cells"]) {
+    std::vector<std::string> row{std::to_string(cell["cell"].get<std::size_t>())};
+    for (const auto& a : summary["axes"]) row.push_back(csv_value(cell["overrides"][a["pointer"].get<std::string>()]));
+    row.push_back(cell["ok"].dump() + "/" + cell["runs"].dump());
+    for (const auto& m : varying) {
+      const ojson& st = cell["metrics"][m];
+      row.push_back(short_number(st["mean"]));
+      row.push_back(short_number(st["std"]));
+    }
+    rows.push_back(row);
+  }
+  std::vector<std::size_t> width(header.size(), 0);
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  std::string out;
+  for (const auto& row : rows) {
+    std::string line;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      // Axis values and text columns to the left, numbers to the right, two spaces apart.
+      const std::string pad(width[c] - row[c].size(), ' ');
+      line += (c ? "  " : "") + (c == 0 || c > summary["axes"].size() ? pad + row[c] : row[c] + pad);
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + "\n";
+  }
+  for (const auto& m : constant) out += "same in every run: " + m + " = " + short_number(*constant_metric(summary, m)) + "\n";
   return out;
 }
 

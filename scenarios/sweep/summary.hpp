@@ -3,6 +3,7 @@
 // count, mean, sample standard deviation and standard error of each numeric metric. Sums run
 // in seed order, so the numbers do not depend on the order the runs finished in.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,14 @@ nlohmann::ordered_json summarise(const SweepSpec& spec, const std::vector<Planne
 
 // summary.csv: one row per cell; axis values, run counts, then mean, std, stderr per metric.
 std::string summary_csv(const nlohmann::ordered_json& summary);
+
+// The number every run of every cell gave `metric`, if they all gave the same one (sim_time_s
+// of a sweep that does not change the duration): such a metric has nothing to plot or compare.
+std::optional<double> constant_metric(const nlohmann::ordered_json& summary, const std::string& metric);
+
+// What `mite sweep` prints at the end: one row per cell with its axis values, runs ok, and the
+// mean and std (the spread over the seeds) of every metric that varies, as summary.csv has
+// them; metrics that do not vary get one line below the table with their value.
+std::string summary_text(const nlohmann::ordered_json& summary);
 
 }  // namespace mite::scenarios

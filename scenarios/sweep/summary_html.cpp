@@ -4,6 +4,7 @@
 #include <map>
 
 #include "scenarios/sweep/html_page.hpp"
+#include "scenarios/sweep/summary.hpp"
 #include "scenarios/sweep/svg_plots.hpp"
 
 namespace mite::scenarios {
@@ -67,8 +68,13 @@ std::string summary_html(const ojson& summary) {
   };
 
   body += "<h2>Metrics against " + html::escape(axes.empty() ? std::string("the seeds") : x_pointer) + "</h2>\n";
+  std::vector<std::string> constant;
   for (const auto& metric : summary["metrics"]) {
     const std::string m = metric.get<std::string>();
+    if (const auto value = constant_metric(summary, m)) {  // a flat line says nothing a sentence does not
+      constant.push_back("<code>" + html::escape(m) + "</code> = " + html::number(*value));
+      continue;
+    }
     svg::XYPlot plot;
     plot.title = m;
     plot.x_label = axes.empty() ? "" : x_pointer;
@@ -91,6 +97,11 @@ std::string summary_html(const ojson& summary) {
             " over the seeds of each cell; error bars: ± one standard error.</figcaption></figure>\n";
   }
 
+  if (!constant.empty()) {
+    body += "<p>Not plotted, the same in every run: ";
+    for (std::size_t i = 0; i < constant.size(); ++i) body += (i ? "; " : "") + constant[i];
+    body += ".</p>\n";
+  }
   body += "<h2>Cells</h2>\n";
   std::string table = "<div class=\"wide\"><table><thead><tr><th>cell</th>";
   for (const auto& a : axes) table += "<th>" + html::escape(a["pointer"].get<std::string>()) + "</th>";

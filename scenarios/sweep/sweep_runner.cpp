@@ -14,6 +14,7 @@
 #include "scenarios/load.hpp"
 #include "scenarios/output_files.hpp"
 #include "scenarios/progress.hpp"
+#include "scenarios/sweep/expected_results.hpp"
 #include "scenarios/sweep/results_log.hpp"
 #include "scenarios/sweep/run_plan.hpp"
 #include "scenarios/sweep/run_pool.hpp"
@@ -116,6 +117,7 @@ SweepFolder::SweepFolder(const SweepSpec& spec, const SweepOptions& options)
       plan_(plan_runs(spec)) {
   const fs::path results_path = out_ / "results.jsonl", plan_path = out_ / "sweep.json";
   const std::string fingerprint = sweep_fingerprint(spec);
+  if (!options.expect_results.empty()) expected_ = read_expected_results(options.expect_results);
   std::error_code ec;
   if (fs::exists(results_path, ec) && !options.resume)
     throw InputError({"--out " + out_.string() + ": already holds a sweep (results.jsonl); pass --resume to finish it, or choose another --out"});
@@ -173,6 +175,7 @@ int SweepFolder::finish(const BatchOutcome& outcome, double wall_s) {
   std::printf("ran        %zu run%s in %.1f s wall (%.2f runs/s)\n", ran, ran == 1 ? "" : "s", wall_s, wall_s > 0 ? ran / wall_s : 0.0);
   if (outcome.simulation_failures)
     std::printf("simulation failures: %zu (recorded in results.jsonl with their error)\n", outcome.simulation_failures);
+  std::printf("\n%s\n", summary_text(summary).c_str());
   std::printf("results    %s\n", results_path.c_str());
   std::printf("summary    %s, summary.csv, summary.html\n", (out_ / "summary.json").c_str());
   for (const auto& f : outcome.failures) std::fprintf(stderr, "mite: %s\n", f.c_str());
@@ -180,6 +183,18 @@ int SweepFolder::finish(const BatchOutcome& outcome, double wall_s) {
     std::fprintf(stderr, "mite: %zu run%s could not finish; `mite sweep %s --out %s --resume` retries them\n", outcome.failures.size(),
                  outcome.failures.size() == 1 ? "" : "s", spec_.source.c_str(), out_.c_str());
     return kExitError;
+  }
+  if (!options_.expect_results.empty()) {
+    const std::vector<std::string> differ = compare_results(expected_, log_->lines());
+    if (!differ.empty()) {
+      std::fprintf(stderr, "mite: the results differ from --expect-results %s (%zu problem%s):\n", options_.expect_results.c_str(),
+                   differ.size(), differ.size() == 1 ? "" : "s");
+      constexpr std::size_t kShown = 20;
+      for (std::size_t i = 0; i < differ.size() && i < kShown; ++i) std::fprintf(stderr, "  %s\n", differ[i].c_str());
+      if (differ.size() > kShown) std::fprintf(stderr, "  ... and %zu more\n", differ.size() - kShown);
+      return kExitResultsDiffer;
+    }
+    std::printf("expected   all %zu results equal %s\n", plan_.size(), options_.expect_results.c_str());
   }
   return kExitOk;
 }

@@ -4,6 +4,7 @@
 // then the aggregate (summary.json, summary.csv, summary.html). Layout: docs/SWEEPS.md.
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,10 +22,12 @@ struct SweepOptions {
   std::size_t jobs = 1;  // per process (per MPI rank)
   bool resume = false;  // finish a sweep already started in out_dir
   bool quiet = false;   // no progress line
+  std::string expect_results;  // a recorded results.jsonl the results must equal (exit 4 if not); empty: none
 };
 
 // Returns the exit code: 0 when every run finished (a simulation failure is a finished run,
-// recorded as such), 1 when some run could not finish, 130 when interrupted (finished runs kept).
+// recorded as such), 1 when some run could not finish, 4 when the results differ from
+// options.expect_results, 130 when interrupted (finished runs kept).
 // Throws InputError (exit 2) before running anything if the output folder does not fit.
 // Started by mpirun (more than one rank), the runs are shared out across the ranks.
 int run_sweep(const SweepSpec& spec, const SweepOptions& options);
@@ -53,7 +56,8 @@ class SweepFolder {
   void announce(const std::string& workers) const;  // the first line on stdout
   void record(const nlohmann::ordered_json& line);   // appends a finished run
   std::size_t finished() const;
-  // Interrupted: says how to resume and returns 130. Else writes the summaries and returns 0, or 1 after failures.
+  // Interrupted: says how to resume and returns 130. Else writes the summaries and returns 0, or
+  // 1 after failures, or 4 when the results differ from options.expect_results.
   int finish(const BatchOutcome& outcome, double wall_s);
 
  private:
@@ -64,6 +68,7 @@ class SweepFolder {
   std::unique_ptr<ResultsLog> log_;
   std::vector<std::size_t> pending_;
   std::size_t already_ = 0;
+  std::map<std::string, nlohmann::ordered_json> expected_;  // options.expect_results, read before anything runs
 };
 
 // Runs plan[i] for every i in `runs`, up to `jobs` processes at a time, passing each finished

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 
@@ -205,4 +206,44 @@ TEST(Cli, BadTrainingConfigNamesTheFileOnceAndThePath) {
   EXPECT_NE(r.err.find(config + ": /training/batch_sise: unknown key"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find(config + ": " + config), std::string::npos) << "the file is named twice: " << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+// --expect-hash pins a trace hash from the command line: exit 0 when it matches, 4 (after
+// writing everything) when it does not, 2 before running when it is not a trace hash.
+TEST(Cli, ExpectHashPassesOnTheRunsHashAndFailsWithItsOwnExitCode) {
+  const std::string dir = mite::testing::make_temp_dir("expect_hash");
+  const auto first = run_process({MITE_BINARY, "run", kExamples + "/slide.json", "--out", dir + "/a", "--quiet"});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string hash = nlohmann::json::parse(read_text_file(dir + "/a/report.json"))["trace_hash"].get<std::string>();
+  ASSERT_EQ(hash.size(), 16u);
+
+  std::string upper = hash;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (const std::string& expected : {hash, upper}) {
+    const auto same = run_process({MITE_BINARY, "run", kExamples + "/slide.json", "--out", dir + "/b", "--quiet", "--expect-hash", expected});
+    EXPECT_EQ(same.exit_code, 0) << same.err;
+    EXPECT_NE(same.out.find("trace hash matches --expect-hash"), std::string::npos) << same.out;
+  }
+
+  std::string other = hash;
+  other[0] = hash[0] == '0' ? '1' : '0';
+  const auto differ = run_process({MITE_BINARY, "run", kExamples + "/slide.json", "--out", dir + "/c", "--quiet", "--expect-hash", other});
+  EXPECT_EQ(differ.exit_code, 4) << differ.err;
+  EXPECT_NE(differ.err.find("trace hash " + hash + " differs from --expect-hash " + other), std::string::npos) << differ.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/c/report.json")) << "the run's outputs are written either way";
+
+  for (const std::string& malformed : {hash.substr(1), hash + "0", "xyz" + hash.substr(3), std::string("")}) {
+    const auto bad = run_process({MITE_BINARY, "run", kExamples + "/slide.json", "--out", dir + "/d", "--expect-hash", malformed});
+    EXPECT_EQ(bad.exit_code, 2) << malformed << "\n" << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/d")) << "nothing runs for a malformed hash";
+  }
+  const auto bad = run_process({MITE_BINARY, "run", kExamples + "/slide.json", "--out", dir + "/d", "--expect-hash", "e529b832c1fb62fz"});
+  EXPECT_NE(bad.err.find("--expect-hash e529b832c1fb62fz: expected a trace hash of 16 hex digits"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, HelpListsTheResultsDifferExitCode) {
+  const auto r = run_process({MITE_BINARY, "--help"});
+  EXPECT_NE(r.out.find("4 results differ from"), std::string::npos) << r.out;
+  EXPECT_NE(run_process({MITE_BINARY, "run", "--help"}).out.find("--expect-hash"), std::string::npos);
+  EXPECT_NE(run_process({MITE_BINARY, "sweep", "--help"}).out.find("--expect-results"), std::string::npos);
 }

@@ -75,7 +75,7 @@ TEST(HtmlInChromium, SummaryPageRendersWithItsPlots) {
                                          "seeds": 2, "metrics": ["/robots/0/energy/total_j"]})";
   const auto r = run_process({MITE_BINARY, "sweep", dir + "/sweep.json", "--out", dir + "/out", "-j", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  check_in_chromium(dir + "/out/summary.html", 2);  // sim_time_s and the energy metric
+  check_in_chromium(dir + "/out/summary.html", 1);  // the energy metric; sim_time_s is the same in every run, not plotted
 }
 
 }  // namespace
