@@ -17,6 +17,7 @@
 #include "scenarios/load.hpp"
 #include "scenarios/numeric_guards.hpp"
 #include "scenarios/output_files.hpp"
+#include "autonomy/classify/datasets.hpp"
 #include "autonomy/classify/frame_classifier.hpp"
 #include "autonomy/classify/train_job.hpp"
 #include "autonomy/navigate/inertial_odometry.hpp"
@@ -496,15 +497,29 @@ double path_length(const navigate::Trajectory& t) {
   return length;
 }
 
+// The camera positions of trajectory_ROBOT_TASK.csv (docs/REPORT.md): first in the first
+// frame's optical frame (x right, y down, z forward: what VO estimates and the errors compare),
+// then in world axes (z up, so x and y are the ground plane): the truth, the raw estimate placed
+// by the true first camera pose, and the estimate after the similarity alignment ATE uses.
 std::string trajectory_csv(const VoRun& vo) {
-  std::string csv = "frame,time_s,truth_x_m,truth_y_m,truth_z_m,estimate_x_m,estimate_y_m,estimate_z_m\n";
-  char line[256];
+  std::string csv = "frame,time_s,truth_x_m,truth_y_m,truth_z_m,estimate_x_m,estimate_y_m,estimate_z_m,"
+                    "world_truth_x_m,world_truth_y_m,world_truth_z_m,world_estimate_x_m,world_estimate_y_m,world_estimate_z_m,"
+                    "world_aligned_estimate_x_m,world_aligned_estimate_y_m,world_aligned_estimate_z_m\n";
+  std::optional<navigate::Similarity> alignment;
+  if (vo.truth.size() >= 2) alignment = navigate::absolute_trajectory_error(vo.estimate, vo.truth, /*with_scale=*/true).alignment;
+  char line[512];
+  auto xyz = [&line](const Eigen::Vector3d& p) {
+    std::snprintf(line, sizeof line, ",%.17g,%.17g,%.17g", p.x(), p.y(), p.z());
+    return std::string(line);
+  };
   for (std::size_t i = 0; i < vo.truth.size(); ++i) {
-    const auto& g = vo.truth[i].translation();
-    const auto& e = vo.estimate[i].translation();
-    std::snprintf(line, sizeof line, "%zu,%.9f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i, sim::to_seconds(vo.times[i]), g.x(), g.y(),
-                  g.z(), e.x(), e.y(), e.z());
-    csv += line;
+    const Eigen::Vector3d& g = vo.truth[i].translation();
+    const Eigen::Vector3d& e = vo.estimate[i].translation();
+    std::snprintf(line, sizeof line, "%zu,%.9f", i, sim::to_seconds(vo.times[i]));
+    std::string row = line;
+    row += xyz(g) + xyz(e) + xyz(vo.first_world_from_optical * g) + xyz(vo.first_world_from_optical * e);
+    row += alignment ? xyz(vo.first_world_from_optical * alignment->apply(e)) : std::string(",,,");
+    csv += row + "\n";
   }
   return csv;
 }
@@ -561,8 +576,13 @@ json classification_json(const RobotRun& robot) {
   json out = json::array();
   for (const ClassifyRun& c : robot.classifiers) {
     const double accuracy = c.frames_with_card ? static_cast<double>(c.correct) / static_cast<double>(c.frames_with_card) : 0.0;
+    // The confusion matrix's rows and columns by name, from the dataset the weights were trained on.
+    const nlohmann::json& metadata = c.classifier->metadata;
+    const std::string dataset = metadata.contains("mite.dataset") && metadata["mite.dataset"].is_string()
+                                    ? metadata["mite.dataset"].get<std::string>() : "";
     out.push_back({{"task", c.config->name},
                    {"weights", c.config->classify->weights_path},
+                   {"classes", classify::dataset_class_names(dataset)},
                    {"frames_classified", c.frames_with_card},
                    {"correct", c.correct},
                    {"accuracy", accuracy},

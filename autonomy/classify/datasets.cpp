@@ -193,6 +193,7 @@ std::string fashion_mnist_file(const std::string& directory, bool train, const s
 
 const std::vector<std::string> kFashionMnistClasses = {"T-shirt/top", "Trouser", "Pullover", "Dress", "Coat",
                                                        "Sandal",      "Shirt",   "Sneaker",  "Bag",   "Ankle boot"};
+const std::vector<std::string> kCifar10Classes = {"airplane", "automobile", "bird", "cat", "deer", "dog", "frog", "horse", "ship", "truck"};
 
 }  // namespace
 
@@ -210,6 +211,12 @@ DatasetPrefix load_idx_prefix(const std::string& images_path, const std::string&
 }
 
 std::string default_fashion_mnist_directory() { return "/usr/share/datasets/fashion-mnist"; }
+
+std::vector<std::string> dataset_class_names(const std::string& dataset) {
+  if (dataset == "fashion-mnist") return kFashionMnistClasses;
+  if (dataset == "cifar10") return kCifar10Classes;
+  return {};
+}
 
 ImageDataset load_fashion_mnist(const std::string& directory, bool train) {
   ImageDataset data = load_idx_dataset(fashion_mnist_file(directory, train, "images-idx3"),
@@ -237,7 +244,7 @@ ImageDataset parse_cifar10(std::span<const std::uint8_t> bytes, const std::strin
   data.channels = 3;
   data.height = data.width = 32;
   data.classes = 10;
-  data.class_names = {"airplane", "automobile", "bird", "cat", "deer", "dog", "frog", "horse", "ship", "truck"};
+  data.class_names = kCifar10Classes;
   data.labels.resize(n);
   data.pixels.resize(n * (record - 1));
   for (std::size_t i = 0; i < n; ++i) {

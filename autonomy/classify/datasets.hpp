@@ -58,6 +58,10 @@ DatasetPrefix load_idx_prefix(const std::string& images_path, const std::string&
 DatasetPrefix load_fashion_mnist_prefix(const std::string& directory, bool train, std::int64_t count);
 std::string default_fashion_mnist_directory();
 
+// The class names of a dataset by its name as training configs and weights' metadata give it
+// ("fashion-mnist", "cifar10"), label order; empty for a name it does not know.
+std::vector<std::string> dataset_class_names(const std::string& dataset);
+
 // CIFAR-10 binary: records of 1 label byte + 3072 pixel bytes (R, G, B planes of 32x32).
 ImageDataset parse_cifar10(std::span<const std::uint8_t> bytes, const std::string& source);
 ImageDataset read_cifar10_file(const std::string& path);

@@ -4,7 +4,9 @@
 add_library(mite_sweep
   html_page.cpp
   svg_plots.cpp
+  report_inputs.cpp
   report_html.cpp
+  report_results_html.cpp
   sweep_spec.cpp
   run_plan.cpp
   results_log.cpp

@@ -54,7 +54,8 @@ std::string table(const std::vector<std::string>& header, const std::vector<std:
 }
 
 std::string page(const std::string& title, const std::string& body_html) {
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + escape(title) +
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" + escape(title) +
          "</title>\n<style>\n"
          "body{font-family:sans-serif;margin:1.5em auto;max-width:1100px;color:#222;padding:0 1em}\n"
          "h1{font-size:1.5em}h2{font-size:1.2em;border-bottom:1px solid #ccc;margin-top:1.6em}h3{font-size:1.05em}\n"
@@ -64,6 +65,11 @@ std::string page(const std::string& title, const std::string& body_html) {
          "code{font-size:0.9em}figure{margin:0.8em 0}figcaption{font-size:0.85em;color:#555}\n"
          ".thumbs img{width:128px;image-rendering:pixelated;margin:2px;border:1px solid #ccc}\n"
          ".muted{color:#777}.wide{overflow-x:auto}\n"
+         // Narrow screens: plots shrink to the width (they keep their proportions), tables
+         // scroll sideways rather than push the page wider, long values wrap.
+         "svg.plot{max-width:100%;height:auto}\n"
+         "table{display:block;max-width:100%;overflow-x:auto}td{overflow-wrap:break-word}\n"
+         "@media (min-width:700px){td:first-child{white-space:nowrap}}\n"
          "</style>\n</head>\n<body>\n" +
          body_html + "</body>\n</html>\n";
 }

@@ -7,10 +7,13 @@
 #include <limits>
 #include <sstream>
 
+#include "energy/usage.hpp"
 #include "scenarios/json_reader.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/output_files.hpp"
 #include "scenarios/sweep/html_page.hpp"
+#include "scenarios/sweep/report_inputs.hpp"
+#include "scenarios/sweep/report_results_html.hpp"
 #include "scenarios/sweep/svg_plots.hpp"
 
 namespace mite::scenarios {
@@ -18,17 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using namespace report_inputs;  // the run folder's fields and CSVs
 
 constexpr std::size_t kMaxThumbnails = 12;
 constexpr std::uintmax_t kMaxThumbnailBytes = 1u << 20;
-constexpr std::uintmax_t kMaxCsvBytes = 64u << 20;
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  if (in) s << in.rdbuf();
-  return s.str();
-}
 
 std::string base64(const std::string& bytes) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -47,20 +43,6 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-// Reads a field that may be missing or of another type in a report of a newer or older schema.
-const json* field(const json& object, const char* key) {
-  if (!object.is_object()) return nullptr;
-  const auto it = object.find(key);
-  return it == object.end() ? nullptr : &*it;
-}
-std::string text_of(const json& object, const char* key) {
-  const json* v = field(object, key);
-  return v ? html::value_text(*v) : std::string("–");
-}
-double number_of(const json& object, const char* key) {
-  const json* v = field(object, key);
-  return v && v->is_number() ? v->get<double>() : std::numeric_limits<double>::quiet_NaN();
-}
 std::string vector_text(const json* v) {
   if (!v || !v->is_array()) return "–";
   std::string out = "(";
@@ -68,34 +50,6 @@ std::string vector_text(const json* v) {
   return out + ")";
 }
 std::string row_cell(const std::string& s) { return html::escape(s); }
-
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> columns;  // NaN for empty cells
-};
-
-Csv read_csv(const fs::path& path) {
-  Csv csv;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > kMaxCsvBytes) return csv;
-  std::istringstream in(read_file(path));
-  std::string line;
-  if (!std::getline(in, line)) return csv;
-  std::stringstream head(line);
-  for (std::string name; std::getline(head, name, ',');) csv.header.push_back(name);
-  csv.columns.resize(csv.header.size());
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (std::size_t c = 0; c < csv.header.size(); ++c) {
-      if (!std::getline(row, cell, ',')) cell.clear();
-      char* end = nullptr;
-      const double v = cell.empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(cell.c_str(), &end);
-      csv.columns[c].push_back(v);
-    }
-  }
-  return csv;
-}
 
 std::string provenance(const json& report) {
   std::vector<std::vector<std::string>> rows;
@@ -140,8 +94,17 @@ std::string energy_section(const json& robot, const fs::path& run_dir) {
   const json* energy = field(robot, "energy");
   if (energy) {
     std::vector<std::vector<std::string>> rows;
-    if (const json* by = field(*energy, "by_category"); by && by->is_object())
-      for (const auto& [k, v] : by->items()) rows.push_back({row_cell(k), "<span class=\"num\">" + row_cell(html::value_text(v)) + "</span>"});
+    if (const json* by = field(*energy, "by_category"); by && by->is_object()) {
+      // The documented order (energy::kAllCategories), not the JSON object's alphabetical one;
+      // a category a newer report adds comes after them.
+      std::vector<std::string> order;
+      for (auto c : energy::kAllCategories) order.emplace_back(energy::category_name(c));
+      for (const auto& [k, v] : by->items())
+        if (std::find(order.begin(), order.end(), k) == order.end()) order.push_back(k);
+      for (const auto& k : order)
+        if (const json* v = field(*by, k.c_str()))
+          rows.push_back({row_cell(k), "<span class=\"num\">" + row_cell(html::value_text(*v)) + "</span>"});
+    }
     rows.push_back({"<b>total</b>", "<b>" + row_cell(text_of(*energy, "total_j")) + "</b>"});
     out += "<h3>Energy</h3>\n" + html::table({"category", "J"}, rows);
   }
@@ -172,10 +135,13 @@ std::string energy_section(const json& robot, const fs::path& run_dir) {
   }
   if (energy)
     if (const json* components = field(*energy, "components"); components && components->is_array() && !components->empty()) {
-      svg::HorizontalBars bars{"Energy per component", "J", {}, {}};
+      // Log scale: the IMU's or the rotors' joules are orders of magnitude above a compute
+      // component's, which would not show as a bar on a linear axis. A component booked in
+      // several units (MACs, element-wise ops, comparisons) gets one bar per unit, named by it.
+      svg::HorizontalBars bars{"Energy per component (log scale)", "J", "energy (J, log scale)", {}, {}, true};
       std::vector<std::vector<std::string>> rows;
       for (const auto& c : *components) {
-        bars.labels.push_back(text_of(c, "category") + "/" + text_of(c, "component"));
+        bars.labels.push_back(text_of(c, "category") + "/" + text_of(c, "component") + " (" + text_of(c, "unit") + ")");
         bars.values.push_back(number_of(c, "joules"));
         rows.push_back({row_cell(text_of(c, "category")), row_cell(text_of(c, "component")), row_cell(text_of(c, "count")),
                         row_cell(text_of(c, "unit")), row_cell(text_of(c, "joules"))});
@@ -189,8 +155,8 @@ std::string energy_section(const json& robot, const fs::path& run_dir) {
 std::string tasks_section(const json& robot) {
   const json* tasks = field(robot, "tasks");
   if (!tasks || !tasks->is_array() || tasks->empty()) return "";
-  svg::GroupedBars bars{"Energy per task: chosen placements vs all on board vs all offloaded", "energy (J)", {},
-                        {"actual", "onboard", "offload"}, {}};
+  svg::GroupedBars bars{"Energy per task: chosen placements vs all on board vs all offloaded", "energy (J, log scale)", {},
+                        {"actual", "all on board", "all offloaded"}, {}, true};
   std::vector<std::vector<std::string>> rows;
   for (const auto& t : *tasks) {
     bars.categories.push_back(text_of(t, "name"));
@@ -240,109 +206,6 @@ std::string camera_section(const json& robot, const fs::path& run_dir) {
          " frames in <code>frames/" + html::escape(name) + "/</code>.</p>\n";
 }
 
-// Sections whose schema later issues define (robots[].navigation, robots[].classification):
-// scalars become a table, arrays of 2- or 3-number points a trajectory plot, numeric matrices a table.
-bool is_points(const json& v) {
-  if (!v.is_array() || v.size() < 2) return false;
-  for (const auto& p : v)
-    if (!p.is_array() || p.size() < 2 || p.size() > 3 || !p[0].is_number() || !p[1].is_number()) return false;
-  return true;
-}
-bool is_matrix(const json& v) {
-  if (!v.is_array() || v.empty() || v.size() > 100 || !v[0].is_array()) return false;
-  for (const auto& r : v) {
-    if (!r.is_array() || r.size() != v[0].size() || r.size() > 100) return false;
-    for (const auto& x : r)
-      if (!x.is_number()) return false;
-  }
-  return true;
-}
-
-void collect(const std::string& path, const json& v, std::vector<std::vector<std::string>>& scalars, std::vector<svg::Series>& tracks,
-             std::string& matrices) {
-  // A square numeric matrix (a confusion matrix) is a table even when it is 2x2 or 3x3, which
-  // would also read as two or three points; trajectories have many more points than coordinates.
-  const bool square_matrix = is_matrix(v) && v.size() == v[0].size();
-  if (is_points(v) && !square_matrix) {
-    svg::Series s{path, {}, {}, {}};
-    for (const auto& p : v) s.x.push_back(p[0].get<double>()), s.y.push_back(p[1].get<double>());
-    tracks.push_back(std::move(s));
-  } else if (is_matrix(v)) {
-    std::vector<std::vector<std::string>> rows;
-    for (std::size_t r = 0; r < v.size(); ++r) {
-      std::vector<std::string> row{std::to_string(r)};
-      for (const auto& x : v[r]) row.push_back(html::number(x.get<double>()));
-      rows.push_back(row);
-    }
-    std::vector<std::string> header{""};
-    for (std::size_t c = 0; c < v[0].size(); ++c) header.push_back(std::to_string(c));
-    matrices += "<h4><code>" + html::escape(path) + "</code></h4>\n" + html::table(header, rows);
-  } else if (v.is_object()) {
-    for (const auto& [k, child] : v.items()) collect(path.empty() ? k : path + "/" + k, child, scalars, tracks, matrices);
-  } else if (v.is_array()) {
-    bool all_scalar = v.size() <= 16;
-    for (const auto& x : v) all_scalar = all_scalar && !x.is_structured();
-    if (all_scalar) scalars.push_back({row_cell(path), row_cell(html::value_text(v))});
-    else if (v.size() <= 50)
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        // Per-task rows are named by their task, other elements by their index.
-        const json* task = field(v[i], "task");
-        const std::string step = task && task->is_string() ? task->get<std::string>() : std::to_string(i);
-        collect(path.empty() ? step : path + "/" + step, v[i], scalars, tracks, matrices);
-      }
-    else scalars.push_back({row_cell(path), row_cell("an array of " + std::to_string(v.size()) + " items")});
-  } else {
-    scalars.push_back({row_cell(path), row_cell(html::value_text(v))});
-  }
-}
-
-// A trajectory CSV (robots[].navigation[].trajectory_csv): every pair of columns PREFIX_x_m,
-// PREFIX_y_m is one path in the plane (truth, estimate).
-std::vector<svg::Series> trajectory_series(const fs::path& path) {
-  const Csv csv = read_csv(path);
-  std::vector<svg::Series> out;
-  for (std::size_t c = 0; c < csv.header.size(); ++c) {
-    const std::string& h = csv.header[c];
-    if (h.size() < 5 || h.substr(h.size() - 4) != "_x_m") continue;
-    const std::string prefix = h.substr(0, h.size() - 4);
-    for (std::size_t d = 0; d < csv.header.size(); ++d)
-      if (csv.header[d] == prefix + "_y_m") out.push_back({prefix, csv.columns[c], csv.columns[d], {}});
-  }
-  return out;
-}
-
-void collect_trajectory_files(const json& v, const fs::path& run_dir, std::vector<svg::Series>& tracks) {
-  if (v.is_array()) {
-    for (const auto& e : v) collect_trajectory_files(e, run_dir, tracks);
-  } else if (v.is_object()) {
-    const json* csv = field(v, "trajectory_csv");
-    if (!csv || !csv->is_string() || csv->get<std::string>().find('/') != std::string::npos) return;
-    const std::string task = field(v, "task") ? text_of(v, "task") + " " : std::string();
-    for (auto& s : trajectory_series(run_dir / csv->get<std::string>())) {
-      s.label = task + s.label;
-      tracks.push_back(std::move(s));
-    }
-  }
-}
-
-std::string results_section(const json& robot, const fs::path& run_dir, const char* key, const std::string& title,
-                            const std::string& plot_title) {
-  const json* section = field(robot, key);
-  if (!section || section->is_null() || (section->is_array() && section->empty())) return "";
-  std::vector<std::vector<std::string>> scalars;
-  std::vector<svg::Series> tracks;
-  std::string matrices;
-  collect_trajectory_files(*section, run_dir, tracks);
-  collect("", *section, scalars, tracks, matrices);
-  std::string out = "<h3>" + html::escape(title) + "</h3>\n";
-  if (!tracks.empty()) {
-    svg::XYPlot plot{plot_title, "x (m)", "y (m)", tracks, {}, true, false, true};
-    out += "<figure>" + svg::xy_plot(plot) + "</figure>\n";
-  }
-  if (!scalars.empty()) out += html::table({"field", "value"}, scalars);
-  return out + matrices;
-}
-
 std::string robot_section(const json& robot, const fs::path& run_dir) {
   std::string out = "<h2>Robot " + html::escape(text_of(robot, "name")) + " <span class=\"muted\">(" +
                     html::escape(text_of(robot, "kind")) + ", id " + html::escape(text_of(robot, "id")) + ")</span></h2>\n";
@@ -363,8 +226,8 @@ std::string robot_section(const json& robot, const fs::path& run_dir) {
   out += energy_section(robot, run_dir);
   out += tasks_section(robot);
   out += camera_section(robot, run_dir);
-  out += results_section(robot, run_dir, "navigation", "Navigation", "Trajectory in the plane: truth vs estimate (x, y)");
-  out += results_section(robot, run_dir, "classification", "Classification", "Points");
+  out += results_section(robot, run_dir, "navigation", "Navigation");
+  out += results_section(robot, run_dir, "classification", "Classification");
   return out;
 }
 

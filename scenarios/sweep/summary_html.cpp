@@ -14,6 +14,24 @@ using ojson = nlohmann::ordered_json;
 
 double number_or_nan(const ojson& v) { return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN(); }
 
+// The unit a report pointer's value has, from the suffix of its last step that has one
+// (/robots/0/energy/total_j: J; .../latency_s/mean: s); energy categories are joules too.
+std::string unit_of(const std::string& pointer) {
+  static const std::pair<const char*, const char*> suffixes[] = {{"_j", "J"}, {"_s", "s"}, {"_m", "m"}, {"_m2", "m²"},
+                                                                 {"_w", "W"}, {"_hz", "Hz"}, {"_percent", "%"}};
+  if (pointer.find("/energy/by_category/") != std::string::npos) return "J";
+  for (std::size_t end = pointer.size(); end != std::string::npos && end > 0;) {
+    const std::size_t start = pointer.rfind('/', end - 1);
+    const std::string step = pointer.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1));
+    for (const auto& [suffix, unit] : suffixes) {
+      const std::string s(suffix);
+      if (step.size() > s.size() && step.compare(step.size() - s.size(), s.size(), s) == 0) return unit;
+    }
+    end = start;
+  }
+  return "";
+}
+
 std::string cell_number(const ojson& v) { return "<td class=\"num\">" + (v.is_number() ? html::number(v.get<double>()) : std::string("–")) + "</td>"; }
 
 }  // namespace
@@ -77,8 +95,9 @@ std::string summary_html(const ojson& summary) {
     }
     svg::XYPlot plot;
     plot.title = m;
-    plot.x_label = axes.empty() ? "" : x_pointer;
-    plot.y_label = m;
+    plot.x_label = axes.empty() || unit_of(x_pointer).empty() ? x_pointer : x_pointer + " (" + unit_of(x_pointer) + ")";
+    const std::string unit = unit_of(m);
+    plot.y_label = unit.empty() ? m : m + " (" + unit + ")";
     if (!numeric_x) plot.x_categories = categories;
     std::map<std::string, std::size_t> index;
     for (const auto& cell : cells) {

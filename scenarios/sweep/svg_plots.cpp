@@ -50,6 +50,40 @@ std::vector<double> nice_ticks(double& lo, double& hi, int target = 5) {
   return ticks;
 }
 
+// Round ticks (as nice_ticks) inside a range that must not change (an equal-aspect plot's): at
+// least three, with a finer step when the round one leaves fewer inside.
+std::vector<double> ticks_within(double lo, double hi, int target = 5) {
+  std::vector<double> ticks;
+  for (int t = target; t <= 8 * target && ticks.size() < 3; t *= 2) {
+    double a = lo, b = hi;
+    const std::vector<double> widened = nice_ticks(a, b, t);
+    const double step = widened.size() >= 2 ? widened[1] - widened[0] : 1.0;
+    ticks.clear();
+    for (double v : widened)
+      if (v >= lo - step * 1e-9 && v <= hi + step * 1e-9) ticks.push_back(v);
+  }
+  return ticks;
+}
+
+// A log10 axis over whole decades covering the positive values; 0 and negatives have no place on it.
+struct Decades {
+  int lo = -1, hi = 0;
+};
+Decades decades_of(const std::vector<double>& values) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (double v : values)
+    if (std::isfinite(v) && v > 0) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (hi == 0) return {};
+  // The axis starts below the smallest value, so that even its bar has a length.
+  Decades d{static_cast<int>(std::ceil(std::log10(lo))) - 1, static_cast<int>(std::ceil(std::log10(hi)))};
+  if (d.hi == d.lo) ++d.hi;
+  return d;
+}
+std::string decade_label(int exponent) {
+  if (exponent >= -2 && exponent <= 3) return html::number(std::pow(10.0, exponent));
+  return "1e" + std::to_string(exponent);
+}
+
 std::string open_svg(const std::string& title, double height = kHeight) {
   return "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" + f(kWidth) + "\" height=\"" + f(height) +
          "\" viewBox=\"0 0 " + f(kWidth) + " " + f(height) + "\" role=\"img\" aria-label=\"" + html::escape(title) +
@@ -139,23 +173,27 @@ std::string xy_plot(const XYPlot& plot) {
       ylo = std::min(ylo, s.y[i] - e);
       yhi = std::max(yhi, s.y[i] + e);
     }
-  std::vector<double> x_ticks;
-  if (plot.x_categories.empty()) {
-    x_ticks = nice_ticks(xlo, xhi);
-  } else {
-    xlo = -0.5;
-    xhi = static_cast<double>(plot.x_categories.size()) - 0.5;
-  }
-  if (plot.equal_aspect && std::isfinite(xlo) && std::isfinite(ylo)) {
-    // Widen the narrower range so one metre is as long on both axes.
+  std::vector<double> x_ticks, y_ticks;
+  if (plot.equal_aspect && plot.x_categories.empty() && std::isfinite(xlo) && std::isfinite(ylo)) {
+    // Widen the narrower range so one metre is as long on both axes, with a margin of 5 % of
+    // the larger extent; the ticks then fall inside the ranges, which must not be rounded again.
     const double px_w = kWidth - kLeft - kRight, px_h = kHeight - kTop - kBottom;
-    const double per_px = std::max((xhi - xlo) / px_w, (yhi - ylo) / px_h);
+    double per_px = std::max((xhi - xlo) / px_w, (yhi - ylo) / px_h) * 1.1;
+    if (per_px == 0) per_px = 1.0 / px_w;
     const double xc = (xlo + xhi) / 2, yc = (ylo + yhi) / 2;
     xlo = xc - per_px * px_w / 2, xhi = xc + per_px * px_w / 2;
     ylo = yc - per_px * px_h / 2, yhi = yc + per_px * px_h / 2;
-    x_ticks = nice_ticks(xlo, xhi);
+    x_ticks = ticks_within(xlo, xhi);
+    y_ticks = ticks_within(ylo, yhi, 4);
+  } else {
+    if (plot.x_categories.empty()) {
+      x_ticks = nice_ticks(xlo, xhi);
+    } else {
+      xlo = -0.5;
+      xhi = static_cast<double>(plot.x_categories.size()) - 0.5;
+    }
+    y_ticks = nice_ticks(ylo, yhi);
   }
-  const std::vector<double> y_ticks = nice_ticks(ylo, yhi);
   const Scale sx{xlo, xhi, kLeft, kWidth - kRight};
   const Scale sy{ylo, yhi, kHeight - kBottom, kTop};
   std::string out = open_svg(plot.title);
@@ -180,7 +218,8 @@ std::string xy_plot(const XYPlot& plot) {
                html::escape(s.label + ": (" + f(s.x[i]) + ", " + f(s.y[i]) + ")") + "</title></circle>\n";
     }
     if (plot.lines && !points.empty())
-      out += "<polyline fill=\"none\" stroke=\"" + c + "\" stroke-width=\"1.5\" points=\"" + points + "\"/>\n";
+      out += "<polyline fill=\"none\" stroke=\"" + c + "\" stroke-width=\"1.5\" points=\"" + points + "\"><title>" +
+             html::escape(s.label) + "</title></polyline>\n";
   }
   out += legend(labels, false);
   return out + "</svg>\n";
@@ -220,24 +259,39 @@ std::string stacked_area(const StackedArea& plot) {
 }
 
 std::string grouped_bars(const GroupedBars& plot) {
-  double ylo = 0, yhi = 0;
-  for (const auto& row : plot.values)
-    for (double v : row)
-      if (std::isfinite(v)) ylo = std::min(ylo, v), yhi = std::max(yhi, v);
-  const std::vector<double> y_ticks = nice_ticks(ylo, yhi);
+  std::vector<double> all;
+  for (const auto& row : plot.values) all.insert(all.end(), row.begin(), row.end());
   const double categories = static_cast<double>(std::max<std::size_t>(1, plot.categories.size()));
   const Scale sx{-0.5, categories - 0.5, kLeft, kWidth - kRight};
-  const Scale sy{ylo, yhi, kHeight - kBottom, kTop};
   std::string out = open_svg(plot.title);
-  out += axes(sx, sy, {}, y_ticks, plot.categories, "", plot.y_label);
+  // On a log axis a bar starts at the bottom decade; values of 0 get no bar (their title still says 0).
+  const Decades d = decades_of(all);
+  double ylo = 0, yhi = 0;
+  for (double v : all)
+    if (std::isfinite(v)) ylo = std::min(ylo, v), yhi = std::max(yhi, v);
+  std::vector<double> y_ticks;
+  Scale sy{0, 1, kHeight - kBottom, kTop};
+  if (plot.log_scale) {
+    sy = Scale{static_cast<double>(d.lo), static_cast<double>(d.hi), kHeight - kBottom, kTop};
+    for (int e = d.lo; e <= d.hi; ++e) {
+      out += line(sx.from, sy(e), sx.to, sy(e), "#e4e4e4");
+      out += text(sx.from - 6, sy(e) + 4, decade_label(e), "end");
+    }
+    out += axes(sx, sy, {}, {}, plot.categories, "", plot.y_label);
+  } else {
+    y_ticks = nice_ticks(ylo, yhi);
+    sy = Scale{ylo, yhi, kHeight - kBottom, kTop};
+    out += axes(sx, sy, {}, y_ticks, plot.categories, "", plot.y_label);
+  }
+  auto y_of = [&](double v) { return plot.log_scale ? sy(std::log10(v)) : sy(v); };
   const double group_px = (sx.to - sx.from) / categories * 0.8;
   const double bar_px = group_px / static_cast<double>(std::max<std::size_t>(1, plot.bar_labels.size()));
   for (std::size_t c = 0; c < plot.values.size(); ++c)
     for (std::size_t b = 0; b < plot.values[c].size(); ++b) {
       const double v = plot.values[c][b];
-      if (!std::isfinite(v)) continue;
+      if (!std::isfinite(v) || (plot.log_scale && v <= 0)) continue;
       const double x = sx(static_cast<double>(c)) - group_px / 2 + bar_px * static_cast<double>(b);
-      const double y0 = sy(0), y1 = sy(v);
+      const double y0 = plot.log_scale ? sy.from : sy(0), y1 = y_of(v);
       out += "<rect class=\"bar\" x=\"" + f(x) + "\" y=\"" + f(std::min(y0, y1)) + "\" width=\"" + f(bar_px * 0.9) +
              "\" height=\"" + f(std::abs(y1 - y0)) + "\" fill=\"" + colour(b) + "\"><title>" +
              html::escape(plot.categories[c] + " " + plot.bar_labels[b] + ": " + f(v)) + "</title></rect>\n";
@@ -248,23 +302,43 @@ std::string grouped_bars(const GroupedBars& plot) {
 
 std::string horizontal_bars(const HorizontalBars& plot) {
   const double row = 18;
-  const double height = kTop + 20 + row * static_cast<double>(plot.labels.size());
-  double lo = 0, hi = 0;
+  const double bars_bottom = kTop + row * static_cast<double>(plot.labels.size());
+  const double height = bars_bottom + 44;  // tick labels and the axis title below the bars
+  const double label_px = 230, from = label_px, to = kWidth - 100;
+  const Decades d = decades_of(plot.values);
+  double hi = 0;
   for (double v : plot.values)
     if (std::isfinite(v)) hi = std::max(hi, v);
-  if (hi == 0) hi = 1;
-  const double label_px = 230, from = label_px, to = kWidth - 90;
-  const Scale sx{lo, hi, from, to};
+  double lo = 0;
+  std::vector<double> ticks;
+  if (!plot.log_scale) ticks = nice_ticks(lo, hi);
+  const Scale sx = plot.log_scale ? Scale{static_cast<double>(d.lo), static_cast<double>(d.hi), from, to} : Scale{lo, hi, from, to};
+  auto x_of = [&](double v) { return plot.log_scale ? (v > 0 ? sx(std::log10(v)) : from) : sx(v); };
   std::string out = open_svg(plot.title, height);
+  // Grid and tick labels first, so the bars draw over them.
+  if (plot.log_scale)
+    for (int e = d.lo; e <= d.hi; ++e) {
+      out += line(sx(e), kTop, sx(e), bars_bottom, "#e4e4e4");
+      out += text(sx(e), bars_bottom + 14, decade_label(e), "middle");
+    }
+  else
+    for (double t : ticks) {
+      out += line(sx(t), kTop, sx(t), bars_bottom, "#e4e4e4");
+      out += text(sx(t), bars_bottom + 14, tick_label(t, step_of(ticks)), "middle");
+    }
+  out += line(from, bars_bottom, to, bars_bottom, "#555");
+  out += text((from + to) / 2, bars_bottom + 34, plot.x_label, "middle");
   for (std::size_t i = 0; i < plot.labels.size(); ++i) {
     const double y = kTop + row * static_cast<double>(i);
     const double v = i < plot.values.size() && std::isfinite(plot.values[i]) ? plot.values[i] : 0.0;
     std::string label = plot.labels[i];
     if (label.size() > 36) label = label.substr(0, 35) + "…";
     out += text(label_px - 6, y + 12, label, "end");
-    out += "<rect class=\"bar\" x=\"" + f(from) + "\" y=\"" + f(y + 2) + "\" width=\"" + f(std::max(0.5, sx(v) - from)) +
-           "\" height=\"" + f(row - 4) + "\" fill=\"" + colour(0) + "\"/>\n";
-    out += text(sx(v) + 4, y + 12, f(v) + " " + plot.unit, "start");
+    const double end = x_of(v);
+    out += "<rect class=\"bar\" x=\"" + f(from) + "\" y=\"" + f(y + 2) + "\" width=\"" + f(std::max(0.5, end - from)) +
+           "\" height=\"" + f(row - 4) + "\" fill=\"" + colour(0) + "\"><title>" + html::escape(plot.labels[i] + ": " + f(v) + " " + plot.unit) +
+           "</title></rect>\n";
+    out += text(end + 4, y + 12, f(v) + " " + plot.unit, "start");
   }
   return out + "</svg>\n";
 }

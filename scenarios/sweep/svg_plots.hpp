@@ -43,14 +43,17 @@ struct GroupedBars {
   std::vector<std::string> categories;     // one group of bars per category
   std::vector<std::string> bar_labels;     // the bars of every group (legend)
   std::vector<std::vector<double>> values;  // values[category][bar]
+  bool log_scale = false;  // decades on the y axis: values spanning orders of magnitude all stay visible
 };
 std::string grouped_bars(const GroupedBars& plot);
 
 struct HorizontalBars {
   std::string title;
-  std::string unit;
+  std::string unit;     // printed after each bar's value
+  std::string x_label;  // the value axis' title, with its unit
   std::vector<std::string> labels;
   std::vector<double> values;  // non-negative
+  bool log_scale = false;  // decades on the value axis
 };
 std::string horizontal_bars(const HorizontalBars& plot);
 

@@ -113,6 +113,10 @@ TEST_F(FinishedSweep, SummaryPageDoesNotPlotAMetricThatNeverChanges) {
   const std::string html = read_text_file(out_ + "/summary.html");
   EXPECT_EQ(html.find("aria-label=\"sim_time_s\""), std::string::npos) << "a flat line is no plot";
   EXPECT_NE(html.find("aria-label=\"/robots/0/energy/total_j\""), std::string::npos);
+  EXPECT_NE(html.find(">/robots/0/energy/total_j (J)</text>"), std::string::npos) << "the value axis says its unit";
+  // The latency is plotted with its unit, or (while it does not change) named as constant.
+  EXPECT_TRUE(html.find(">/robots/0/tasks/0/latency_s/mean (s)</text>") != std::string::npos ||
+              html.find("<code>/robots/0/tasks/0/latency_s/mean</code> = ") != std::string::npos);
   EXPECT_NE(html.find("Not plotted, the same in every run: <code>sim_time_s</code> = 3"), std::string::npos);
 }
 
