@@ -4,13 +4,16 @@
 add_library(mite_sweep
   html_page.cpp
   svg_plots.cpp
+  report_inputs.cpp
   report_html.cpp
+  report_results_html.cpp
   sweep_spec.cpp
   run_plan.cpp
   results_log.cpp
   run_pool.cpp
   summary.cpp
   summary_html.cpp
+  expected_results.cpp
   sweep_runner.cpp
   commands.cpp
 )
