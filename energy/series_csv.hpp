@@ -2,6 +2,7 @@
 // The energy-over-time CSV: one row per EnergySample, cumulative joules per category.
 #include <ostream>
 #include <span>
+#include <string>
 
 #include "energy/account.hpp"
 
@@ -12,5 +13,10 @@ namespace mite::energy {
 // (std::to_chars), so the file is byte-identical across runs; the battery column is empty for
 // an unlimited supply.
 void write_energy_csv(std::ostream& out, std::span<const EnergySample> samples);
+
+// The same file in pieces, for writing it while the run lasts: the header line, and one
+// sample's line (each ends in '\n').
+std::string energy_csv_header();
+std::string energy_csv_row(const EnergySample& sample);
 
 }  // namespace mite::energy

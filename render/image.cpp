@@ -59,13 +59,7 @@ void write_png(const std::filesystem::path& file, const Image& image) {
     cv::cvtColor(view, to_write, cv::COLOR_RGB2BGR);
   else
     to_write = view;
-  bool written = false;
-  try {
-    written = imwrite_file(file.string(), to_write);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("image file '" + file.string() + "': cannot be written: " + e.what());
-  }
-  if (!written) throw std::runtime_error("image file '" + file.string() + "': cannot be written");
+  write_png_file(file.string(), to_write);
 }
 
 Image read_image(const std::filesystem::path& file, int channels) {

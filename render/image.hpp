@@ -28,7 +28,8 @@ Image make_image(int width, int height, int channels, std::uint8_t value = 0);
 // bytes. The header makes a 64x32 image differ from a 32x64 one with the same bytes.
 std::uint64_t frame_hash(const Image& image);
 
-// Writes a grey or RGB PNG; throws std::runtime_error naming the file if it cannot be written.
+// Writes a grey or RGB PNG whole, replacing what is at `file` and never writing through a link
+// (render/image_codecs.hpp); throws std::runtime_error naming the file if it cannot be written.
 void write_png(const std::filesystem::path& file, const Image& image);
 
 // Reads a PNG (or any format OpenCV decodes) as 8-bit grey (channels = 1) or RGB (channels = 3).

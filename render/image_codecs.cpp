@@ -7,15 +7,17 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "sim/output_file.hpp"
+
 namespace mite::render {
 namespace {
 
-using WriteFn = bool (*)(const std::string&, const cv::Mat&);
+using EncodeFn = bool (*)(const std::string&, const cv::Mat&, std::vector<unsigned char>&);
 using ReadFn = void (*)(const std::string&, int, cv::Mat&);
 using DecodeFn = void (*)(const std::vector<unsigned char>&, int, cv::Mat&);
 
 struct Module {
-  WriteFn write = nullptr;
+  EncodeFn encode = nullptr;
   ReadFn read = nullptr;
   DecodeFn decode = nullptr;
 };
@@ -41,10 +43,10 @@ Module load_module() {
       continue;
     }
     Module m;
-    m.write = reinterpret_cast<WriteFn>(dlsym(handle, "mite_image_codecs_write"));
+    m.encode = reinterpret_cast<EncodeFn>(dlsym(handle, "mite_image_codecs_encode"));
     m.read = reinterpret_cast<ReadFn>(dlsym(handle, "mite_image_codecs_read"));
     m.decode = reinterpret_cast<DecodeFn>(dlsym(handle, "mite_image_codecs_decode"));
-    if (m.write && m.read && m.decode) return m;
+    if (m.encode && m.read && m.decode) return m;
     tried += "\n  " + path + ": lacks the mite_image_codecs_* entry points";
   }
   throw std::runtime_error("cannot load mite's image-file module (OpenCV imgcodecs); tried:" + tried);
@@ -59,7 +61,17 @@ const Module& module() {
 
 }  // namespace
 
-bool imwrite_file(const std::string& path, const cv::Mat& image) { return module().write(path, image); }
+void write_png_file(const std::string& path, const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  bool encoded = false;
+  try {
+    encoded = module().encode(".png", image, bytes);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error("image file '" + path + "': cannot be written: " + e.what());
+  }
+  if (!encoded) throw std::runtime_error("image file '" + path + "': cannot be written");
+  sim::write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
 
 cv::Mat imread_file(const std::string& path, int flags) {
   cv::Mat out;

@@ -13,7 +13,9 @@
 
 namespace mite::render {
 
-bool imwrite_file(const std::string& path, const cv::Mat& image);           // cv::imwrite
+// cv::imencode(".png", image), written whole to `path` by sim::write_file_atomic (never through
+// a link planted there or at its temporary name); std::runtime_error naming the file on failure.
+void write_png_file(const std::string& path, const cv::Mat& image);
 cv::Mat imread_file(const std::string& path, int flags);                     // cv::imread
 cv::Mat imdecode_bytes(const std::vector<unsigned char>& bytes, int flags);  // cv::imdecode
 

@@ -8,8 +8,9 @@
 
 extern "C" {
 
-__attribute__((visibility("default"))) bool mite_image_codecs_write(const std::string& path, const cv::Mat& image) {
-  return cv::imwrite(path, image);
+__attribute__((visibility("default"))) bool mite_image_codecs_encode(const std::string& extension, const cv::Mat& image,
+                                                                     std::vector<unsigned char>& out) {
+  return cv::imencode(extension, image, out);
 }
 
 __attribute__((visibility("default"))) void mite_image_codecs_read(const std::string& path, int flags, cv::Mat& out) {

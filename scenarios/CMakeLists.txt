@@ -9,6 +9,8 @@ add_library(mite_scenarios
   robot_model.cpp
   placement_task.cpp
   output_files.cpp
+  output_dir.cpp
+  seed_option.cpp
   progress.cpp
   training_view.cpp
   kitti_export.cpp

@@ -1,5 +1,7 @@
 #include "scenarios/cli.hpp"
 
+#include <signal.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -19,7 +21,9 @@
 #include "scenarios/keypoints/slipd_train.hpp"
 #include "scenarios/learn/learn_commands.hpp"
 #include "scenarios/load.hpp"
+#include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
+#include "scenarios/seed_option.hpp"
 #include "scenarios/training_view.hpp"
 #include "scenarios/runner.hpp"
 #include "scenarios/stage_profile.hpp"
@@ -29,8 +33,33 @@
 namespace mite::scenarios {
 namespace {
 
+// SIGINT, SIGTERM and SIGHUP stop `mite run` and `mite train` between events (or batches):
+// nothing is written, and the exit code is 128 + the signal's number, as if the signal had
+// ended the process (docs/RELIABILITY.md "Interruption").
 std::atomic<bool> g_interrupt{false};
-extern "C" void on_sigint(int) { g_interrupt.store(true); }
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int signal_number) {
+  g_stop_signal = signal_number;
+  g_interrupt.store(true);
+}
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+void catch_stop_signals() {
+  struct sigaction action {};
+  sigemptyset(&action.sa_mask);
+  action.sa_handler = on_stop_signal;
+  for (int s : kStopSignals) ::sigaction(s, &action, nullptr);
+}
+
+// The exit code and the message's tail for a run or training that stopped on a signal.
+int interrupted_exit_code() { return g_stop_signal ? 128 + g_stop_signal : kExitInterrupted; }
+const char* stop_signal_name() {
+  switch (g_stop_signal) {
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "SIGINT";
+  }
+}
 
 struct ScenarioArgs {
   std::string path;
@@ -67,14 +96,20 @@ void print_problems(const InputError& e) {
   for (const auto& p : problems) std::fprintf(stderr, "  %s\n", p.c_str());
 }
 
-// A run writes only into its own output directory: an empty or missing one, or one that holds
-// an earlier run of the same scenario. Anything else needs --force.
+// A run writes only into its own output directory: an empty or missing one (mite's temporary
+// files aside, scenarios/output_dir.hpp), or one that holds an earlier run of the same scenario,
+// whose files the run then replaces. Anything else needs --force.
 void refuse_foreign_output_dir(const std::string& dir, const std::string& scenario) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(dir, ec)) return;
   if (!fs::is_directory(dir, ec)) throw InputError({"--out " + dir + ": exists and is not a directory"});
-  if (fs::is_empty(dir, ec)) return;
+  std::string first_file;  // the first entry that is not one of mite's temporary names
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!temp_name_pid(name) && (first_file.empty() || name < first_file)) first_file = name;
+  }
+  if (first_file.empty()) return;
   const fs::path report = fs::path(dir) / "report.json";
   std::string owner;
   if (fs::is_regular_file(report, ec)) {
@@ -85,8 +120,10 @@ void refuse_foreign_output_dir(const std::string& dir, const std::string& scenar
     }
   }
   if (owner == scenario) return;
-  throw InputError({"--out " + dir + ": " + (owner.empty() ? std::string("holds files that are not a mite run's output")
-                                                          : "holds the output of scenario \"" + owner + "\"") +
+  const std::string quoted_file = nlohmann::json(first_file).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  throw InputError({"--out " + dir + ": " +
+                    (owner.empty() ? "holds files that are not a mite run's output (" + quoted_file + ")"
+                                   : "holds the output of scenario \"" + owner + "\"") +
                     "; choose another directory or pass --force"});
 }
 
@@ -153,7 +190,8 @@ int run_cli(int argc, char** argv) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   CLI::App app{"mite: a deterministic discrete-event simulator of millimetre-scale robots with energy accounting.\n"
                "Runs JSON scenarios headless and writes a report (report.json) per run.\n"
-               "Exit codes: 0 ok, 1 other error, 2 bad input, 3 simulation failure.",
+               "Exit codes: 0 ok, 1 other error, 2 bad input, 3 simulation failure; `run`, `train` and `sweep` stopped by\n"
+               "SIGINT, SIGTERM or SIGHUP write nothing more and exit 130, 143 or 129 (128 + the signal).",
                "mite"};
   app.set_version_flag("--version", std::string("mite ") + build_info::version + " (" + build_info::build_type + ", " +
                                         build_info::compiler + ")");
@@ -166,9 +204,11 @@ int run_cli(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run a scenario and write its report");
   add_scenario_options(run, run_args);
   run->add_option("--out", out_dir, "Output directory (default: the scenario's /outputs/dir, else out/NAME)");
-  run->add_option("--seed", run_args.seed, "Replace the scenario's /seed");
+  add_seed_option(run, run_args.seed, "Replace the scenario's /seed (an integer in [0, 2^64 - 1])");
   bool force = false;
-  run->add_flag("--force", force, "Write into an output directory that holds another scenario's results or other files");
+  run->add_flag("--force", force,
+                "Write into an output directory that holds another scenario's results or other files (mite's own output "
+                "files there are replaced, other files are left)");
   run->add_flag("--trace", trace, "Also write trace.jsonl (every recorded event, one JSON object a line)");
   bool run_quiet = false;
   run->add_flag("--quiet", run_quiet, "No progress line on stderr (it appears only on a terminal anyway)");
@@ -189,7 +229,7 @@ int run_cli(int argc, char** argv) {
   render_cmd->add_option("--out", render_out, "PNG file for the noisy frame; the noise-free one goes beside it as NAME-clean.png")
       ->required();
   render_cmd->add_option("--robot", render_robot, "Robot whose camera renders (default: the first robot with a camera)");
-  render_cmd->add_option("--seed", render_args.seed, "Replace the scenario's /seed");
+  add_seed_option(render_cmd, render_args.seed, "Replace the scenario's /seed (an integer in [0, 2^64 - 1])");
 
   ScenarioArgs validate_args;
   auto* validate = app.add_subcommand("validate", "Check a scenario without running it; lists every problem");
@@ -252,6 +292,8 @@ int run_cli(int argc, char** argv) {
         throw InputError({e.what()});  // read_train_job names the file
       }
       if (train_quiet) job.progress_every = 0;
+      job.interrupt = &g_interrupt;
+      catch_stop_signals();
       StatusLine line(train_quiet);
       classify::TrainProgress on_batch;
       if (line.shown())
@@ -321,7 +363,8 @@ int run_cli(int argc, char** argv) {
       options.write_trace = trace || config.outputs.trace;
       options.profile = profile;
       options.interrupt = &g_interrupt;
-      std::signal(SIGINT, on_sigint);
+      options.before_commit = [](const std::string& staged_dir) { write_report_html(staged_dir); };
+      catch_stop_signals();
       StatusLine progress(run_quiet);
       if (progress.shown())
         options.on_progress = [&progress](sim::Time now, sim::Time end) {
@@ -330,7 +373,6 @@ int run_cli(int argc, char** argv) {
         };
       const RunResult result = run_scenario(config, options);
       progress.clear();
-      write_report_html(options.out_dir);
       print_summary(result);
       if (result.report.contains("profile")) std::printf("%s", profile_text(result.report["profile"]).c_str());
       return kExitOk;
@@ -342,8 +384,11 @@ int run_cli(int argc, char** argv) {
     std::fprintf(stderr, "mite: simulation failed: %s\n", e.what());
     return kExitSimulationFailure;
   } catch (const Interrupted& e) {
-    std::fprintf(stderr, "mite: %s\n", e.what());
-    return kExitInterrupted;
+    std::fprintf(stderr, "mite: %s (%s)\n", e.what(), stop_signal_name());
+    return interrupted_exit_code();
+  } catch (const classify::TrainingInterrupted& e) {
+    std::fprintf(stderr, "mite: %s (%s)\n", e.what(), stop_signal_name());
+    return interrupted_exit_code();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mite: error: %s\n", e.what());
     return kExitError;

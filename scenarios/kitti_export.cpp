@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
 
 #include "autonomy/navigate/kitti_io.hpp"
 
@@ -10,16 +9,13 @@ namespace mite::scenarios {
 
 namespace fs = std::filesystem;
 
-KittiExport::KittiExport(const std::string& out_dir) : out_dir_(out_dir), temp_dir_((fs::path(out_dir) / ".kitti.tmp").string()) {
-  std::error_code ec;
-  fs::remove_all(temp_dir_, ec);
-}
+KittiExport::KittiExport(const std::string& dir) : dir_((fs::path(dir) / "kitti").string()) {}
 
 void KittiExport::add_camera(std::size_t index, const std::string& robot, const render::PinholeIntrinsics& intrinsics) {
   Sequence s;
   s.robot = robot;
   s.intrinsics = intrinsics;
-  const auto paths = navigate::kitti_paths(fs::path(temp_dir_) / robot, 0);
+  const auto paths = navigate::kitti_paths(fs::path(dir_) / robot, 0);
   fs::create_directories(paths.sequence_directory / "image_0");
   fs::create_directories(paths.poses_file.parent_path());
   sequences_[index] = std::move(s);
@@ -31,30 +27,20 @@ void KittiExport::add_frame(std::size_t index, sim::Time t, const render::Image&
   if (s.poses.empty()) s.first_world_from_optical = world_from_optical;
   char name[32];
   std::snprintf(name, sizeof name, "%06zu.png", s.poses.size());
-  render::write_png(navigate::kitti_paths(fs::path(temp_dir_) / s.robot, 0).sequence_directory / "image_0" / name, frame);
+  render::write_png(navigate::kitti_paths(fs::path(dir_) / s.robot, 0).sequence_directory / "image_0" / name, frame);
   s.poses.push_back(s.first_world_from_optical.inverse() * world_from_optical);
   s.times.push_back(sim::to_seconds(t));
 }
 
-void KittiExport::commit() {
+void KittiExport::finish() {
   for (const auto& [index, s] : sequences_) {
-    const auto paths = navigate::kitti_paths(fs::path(temp_dir_) / s.robot, 0);
+    const auto paths = navigate::kitti_paths(fs::path(dir_) / s.robot, 0);
     const auto& in = s.intrinsics;
     navigate::write_kitti_calibration(paths.sequence_directory / "calib.txt",
                                       navigate::monocular_calibration(navigate::PinholeIntrinsics{in.fx, in.fy, in.cx, in.cy}));
     navigate::write_kitti_times(paths.sequence_directory / "times.txt", s.times);
     navigate::write_kitti_poses(paths.poses_file, s.poses);
   }
-  const fs::path final_dir = fs::path(out_dir_) / "kitti";
-  std::error_code ec;
-  fs::remove_all(final_dir, ec);
-  fs::rename(temp_dir_, final_dir, ec);
-  if (ec) throw std::runtime_error("cannot write " + final_dir.string() + ": " + ec.message());
-}
-
-void KittiExport::discard() {
-  std::error_code ec;
-  fs::remove_all(temp_dir_, ec);
 }
 
 }  // namespace mite::scenarios

@@ -6,8 +6,8 @@
 //   OUT/kitti/ROBOT/sequences/00/calib.txt                P0..P3 = K [I | 0] (monocular)
 //   OUT/kitti/ROBOT/sequences/00/times.txt                simulated time of each frame (s)
 //   OUT/kitti/ROBOT/poses/00.txt                          camera-to-world poses, world = first frame's camera
-// Frames go to OUT/.kitti.tmp while the run lasts; the folder becomes OUT/kitti only when the
-// run succeeds (discard() removes it otherwise).
+// It is written into the run's staging folder (scenarios/output_dir.hpp), which becomes part of
+// OUT only when the run succeeds.
 #include <Eigen/Geometry>
 
 #include <map>
@@ -23,15 +23,15 @@ namespace mite::scenarios {
 
 class KittiExport {
  public:
-  explicit KittiExport(const std::string& out_dir);
+  // Writes under `dir`/kitti.
+  explicit KittiExport(const std::string& dir);
 
   // Registers camera `index` (its robot's name names the folder).
   void add_camera(std::size_t index, const std::string& robot, const render::PinholeIntrinsics& intrinsics);
   // One exposure of camera `index`: its frame and the body-convention camera pose of render/.
   void add_frame(std::size_t index, sim::Time t, const render::Image& frame, const Eigen::Isometry3d& world_from_camera);
-  // Writes calib, times and poses, then renames the temporary folder to OUT/kitti.
-  void commit();
-  void discard();
+  // Writes calib, times and poses once the run is over.
+  void finish();
 
  private:
   struct Sequence {
@@ -41,8 +41,7 @@ class KittiExport {
     navigate::Trajectory poses;
     Eigen::Isometry3d first_world_from_optical = Eigen::Isometry3d::Identity();
   };
-  std::string out_dir_;
-  std::string temp_dir_;
+  std::string dir_;  // `dir`/kitti
   std::map<std::size_t, Sequence> sequences_;
 };
 

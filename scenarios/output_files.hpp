@@ -1,15 +1,16 @@
 #pragma once
-// Output files are written whole or not at all: content goes to a temporary file in the same
-// directory, which is renamed over the final name (rename is atomic within a file system).
+// Output files are written whole or not at all, and never through a link planted where they go:
+// sim/output_file.hpp creates every file new and renames a finished one onto its final name.
+// The names here are those of sim/, for the scenarios' code that has always called them so.
 #include <string>
+
+#include "sim/output_file.hpp"
 
 namespace mite::scenarios {
 
-void write_file_atomic(const std::string& path, const std::string& content);
-// Renames a finished temporary file onto `path`.
-void commit_file(const std::string& temp_path, const std::string& path);
-// The temporary name used for `path`.
-std::string temp_name_for(const std::string& path);
+using sim::commit_file;
+using sim::temp_name_for;
+using sim::write_file_atomic;
 
 // Whether `name` (a scenario's, robot's or task's) can be one component of an output path:
 // non-empty, no '/' or '\\', no NUL, and not "." or "..", which would leave the directory.

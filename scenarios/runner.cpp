@@ -8,7 +8,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include "energy/series_csv.hpp"
@@ -16,6 +15,7 @@
 #include "mite/build_info.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/numeric_guards.hpp"
+#include "scenarios/output_dir.hpp"
 #include "scenarios/output_files.hpp"
 #include "autonomy/classify/frame_classifier.hpp"
 #include "autonomy/classify/train_job.hpp"
@@ -107,7 +107,8 @@ struct RobotRun {
   std::vector<PlacementTask> tasks;
   std::vector<sim::ProcessId> task_processes;
   sim::EventId depletion_event;
-  std::vector<energy::EnergySample> energy_samples;
+  // energy_NAME.csv, written while the run lasts so that memory stays flat in simulated time.
+  std::optional<sim::OutputFile> energy_csv;
   bool alive = true;
   robots::SharedChannel* channel = nullptr;  // the base station's shared channel, if the scenario has one
 
@@ -127,7 +128,7 @@ struct RunState {
   std::optional<StaticScene> static_scene;  // built when any robot has a camera
   render::Scene scene;                      // reused by every exposure
   std::vector<sim::BodyIndex> robot_bodies;
-  std::string frames_dir;                   // where the first frames go while the run lasts
+  std::string frames_dir;                   // frames/ in the run's staging folder
   std::optional<KittiExport> kitti;         // /outputs/kitti
   std::optional<robots::SharedChannel> channel;  // /base_station/channel/shared
   StageProfile* profile = nullptr;               // --profile: wall time by stage, else null
@@ -630,9 +631,7 @@ RunResult take_snapshot(RunState& run, const SnapshotRequest& request) {
     const fs::path png(request.png_path);
     const fs::path clean_png = png.parent_path() / (png.stem().string() + "-clean" + png.extension().string());
     for (const auto& [path, image] : {std::pair{png, &noisy}, std::pair{clean_png, &clean}}) {
-      const std::string temp = temp_name_for(path.string()) + ".png";
-      render::write_png(temp, *image);
-      commit_file(temp, path.string());
+      render::write_png(path, *image);  // whole, never through a link (sim/output_file.hpp)
       result.snapshot_files.push_back(path.string());
     }
     run.scheduler.stop();
@@ -668,37 +667,29 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
 
   if (options.snapshot) return take_snapshot(run, *options.snapshot);
 
-  std::error_code ec;
-  const bool out_dir_is_new = !fs::exists(options.out_dir, ec);
-  fs::create_directories(options.out_dir, ec);
-  if (ec) throw std::runtime_error("cannot create output directory " + options.out_dir + ": " + ec.message());
-  // Frames are written into a hidden folder while the run lasts, renamed to frames/ at the end.
+  // Every output goes into a staging folder, swapped into the output folder only when the run
+  // succeeded (scenarios/output_dir.hpp); on any failure or interruption `out` removes it.
+  StagedOutputDir out(options.out_dir);
   if (config.outputs.frames > 0 && any_camera) {
-    run.frames_dir = (fs::path(options.out_dir) / ".frames.tmp").string();
-    fs::remove_all(run.frames_dir, ec);
+    run.frames_dir = out.staged("frames");
     for (const auto& r : config.robots)
       if (r.camera) fs::create_directories(fs::path(run.frames_dir) / r.name);
   }
   if (config.outputs.kitti && any_camera) {
-    run.kitti.emplace(options.out_dir);
+    run.kitti.emplace(out.staging());
     for (std::size_t i = 0; i < config.robots.size(); ++i)
       if (config.robots[i].camera) run.kitti->add_camera(i, config.robots[i].name, config.robots[i].camera->config.camera.intrinsics);
   }
   RunResult result;
   result.report_path = (fs::path(options.out_dir) / "report.json").string();
-  std::string trace_temp;
   if (options.write_trace) {
     result.trace_path = (fs::path(options.out_dir) / "trace.jsonl").string();
-    trace_temp = temp_name_for(result.trace_path);
-    run.trace.write_jsonl(trace_temp);
+    run.trace.write_jsonl(out.staged("trace.jsonl"));
   }
-  auto discard_trace = [&] {
-    run.trace.close();
-    if (!trace_temp.empty()) fs::remove(trace_temp, ec);
-    if (!run.frames_dir.empty()) fs::remove_all(run.frames_dir, ec);
-    if (run.kitti) run.kitti->discard();
-    if (out_dir_is_new) fs::remove(options.out_dir, ec);  // only if still empty
-  };
+  for (auto& robot : run.robots) {
+    robot.energy_csv.emplace(out.staged("energy_" + robot.config->name + ".csv"), std::size_t{16} << 10);
+    robot.energy_csv->write(energy::energy_csv_header());
+  }
 
   std::string failure;
   bool interrupted = false;
@@ -730,7 +721,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   }, kPriorityPhysics);
   run.scheduler.every(config.outputs.state_interval, 0, [&] { sample_state(run); }, kPriorityStateSample);
   run.scheduler.every(config.outputs.energy_interval, 0, [&] {
-    for (auto& robot : run.robots) robot.energy_samples.push_back(robot.account->sample(run.scheduler.now()));
+    for (auto& robot : run.robots) robot.energy_csv->write(energy::energy_csv_row(robot.account->sample(run.scheduler.now())));
   }, kPriorityEnergySample);
   for (auto& robot : run.robots) {
     start_tasks(run, robot);
@@ -757,14 +748,8 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   } catch (const std::overflow_error& e) {
     failure = "at t = " + sim::format_time(run.scheduler.now()) + ": " + e.what();
   }
-  if (interrupted) {
-    discard_trace();
-    throw Interrupted("interrupted at t = " + std::to_string(sim::to_seconds(run.scheduler.now())) + " s; nothing written");
-  }
-  if (!failure.empty()) {
-    discard_trace();
-    throw SimulationFailure(failure);
-  }
+  if (interrupted) throw Interrupted("interrupted at t = " + std::to_string(sim::to_seconds(run.scheduler.now())) + " s; nothing written");
+  if (!failure.empty()) throw SimulationFailure(failure);
   const sim::Time end = run.scheduler.now();
   for (auto& robot : run.robots) {
     robot.account->advance(end);
@@ -817,32 +802,21 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
       {"renderer", renderer},
   };
   if (run.profile) result.report["profile"] = profile_json(profile, wall_s);
-  if (auto where = first_non_finite(result.report, "")) {
-    discard_trace();
+  if (auto where = first_non_finite(result.report, ""))
     throw SimulationFailure("a result is not a finite number (report.json " + *where +
                             "): a diverged estimate or network output; no report written");
-  }
   for (const RobotRun& robot : run.robots)
     for (const VoRun& vo : robot.visual_odometry)
-      write_file_atomic((fs::path(options.out_dir) / ("trajectory_" + robot.config->name + "_" + vo.config->name + ".csv")).string(),
-                        trajectory_csv(vo));
-  for (const RobotRun& robot : run.robots) {
-    std::ostringstream csv;
-    energy::write_energy_csv(csv, robot.energy_samples);
-    write_file_atomic((fs::path(options.out_dir) / ("energy_" + robot.config->name + ".csv")).string(), csv.str());
-  }
-  if (!trace_temp.empty()) {
-    run.trace.close();
-    commit_file(trace_temp, result.trace_path);
-  }
-  if (!run.frames_dir.empty()) {
-    const fs::path frames = fs::path(options.out_dir) / "frames";
-    fs::remove_all(frames, ec);
-    fs::rename(run.frames_dir, frames, ec);
-    if (ec) throw std::runtime_error("cannot write " + frames.string() + ": " + ec.message());
-  }
-  if (run.kitti) run.kitti->commit();
-  write_file_atomic(result.report_path, result.report.dump(2) + "\n");
+      write_file_atomic(out.staged("trajectory_" + robot.config->name + "_" + vo.config->name + ".csv"), trajectory_csv(vo));
+  for (RobotRun& robot : run.robots) robot.energy_csv->flush();
+  run.trace.close();
+  if (run.kitti) run.kitti->finish();
+  write_file_atomic(out.staged("report.json"), result.report.dump(2) + "\n");
+  if (options.before_commit) options.before_commit(out.staging());
+  // A signal that came after the last event still means: nothing written.
+  if (options.interrupt && options.interrupt->load())
+    throw Interrupted("interrupted at t = " + std::to_string(sim::to_seconds(end)) + " s, while writing the outputs; nothing written");
+  out.commit();
   return result;
 }
 

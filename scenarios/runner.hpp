@@ -21,7 +21,7 @@ class SimulationFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The run was interrupted (SIGINT); nothing was written.
+// The run was interrupted (SIGINT, SIGTERM or SIGHUP); nothing was written.
 class Interrupted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -36,7 +36,9 @@ struct SnapshotRequest {
 };
 
 struct RunOptions {
-  std::string out_dir;   // where report.json (and trace.jsonl) go; created if missing
+  // Where report.json (and trace.jsonl, energy_NAME.csv, ...) go; created if missing. It holds
+  // this run's files only: they are staged and swapped in at the end (scenarios/output_dir.hpp).
+  std::string out_dir;
   bool write_trace = false;
   const std::atomic<bool>* interrupt = nullptr;  // polled between events
   std::optional<SnapshotRequest> snapshot;        // set: no report, one frame instead
@@ -46,6 +48,9 @@ struct RunOptions {
   // Time each stage of the run by the wall clock (scenarios/stage_profile.hpp) into report.json's
   // "profile". The results do not depend on it.
   bool profile = false;
+  // Called with the staging folder once it holds report.json and every other output, before it
+  // is swapped in: for files built from them (`mite run` writes report.html there).
+  std::function<void(const std::string& staged_dir)> before_commit;
 };
 
 struct RunResult {

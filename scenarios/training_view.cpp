@@ -11,7 +11,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "render/image_codecs.hpp"
-#include "scenarios/output_files.hpp"
 #include "scenarios/progress.hpp"
 
 namespace mite::scenarios {
@@ -137,9 +136,7 @@ std::string write_training_plot(const std::string& directory) {
   cv::putText(image, "test", {accuracy.area.x + accuracy.area.width - 60, accuracy.area.y + accuracy.area.height - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
               green, 1, cv::LINE_AA);
   const std::string path = (fs::path(directory) / "training.png").string();
-  const std::string temp = temp_name_for(path) + ".png";
-  if (!render::imwrite_file(temp, image)) throw std::runtime_error(path + ": cannot write");
-  commit_file(temp, path);
+  render::write_png_file(path, image);
   return path;
 }
 

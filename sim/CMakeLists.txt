@@ -4,6 +4,7 @@ add_library(mite_sim
   normal_ziggurat.cpp
   event_queue.cpp
   trace.cpp
+  output_file.cpp
   sha256.cpp
   world.cpp
 )

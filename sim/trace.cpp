@@ -11,12 +11,7 @@ std::string hex64(std::uint64_t v) {
   return buf;
 }
 
-Trace::~Trace() { close(); }
-
-void Trace::write_jsonl(const std::string& temp_path) {
-  out_ = std::make_unique<std::ofstream>(temp_path, std::ios::binary | std::ios::trunc);
-  if (!*out_) throw std::runtime_error("cannot open trace file " + temp_path);
-}
+void Trace::write_jsonl(const std::string& path) { out_.emplace(path, std::size_t{1} << 20); }
 
 void Trace::close() {
   if (out_) {
@@ -68,7 +63,7 @@ void Trace::record(Time t, std::string_view source, std::string_view kind, std::
     line += buf;
   }
   line += "]}\n";
-  *out_ << line;
+  out_->write(line);
 }
 
 }  // namespace mite::sim

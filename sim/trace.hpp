@@ -3,13 +3,13 @@
 // every record and every physics-state sample feeds one running hash, so two runs agree
 // bit for bit exactly when their trace hashes agree. Records go to trace.jsonl on request.
 #include <cstdint>
-#include <fstream>
 #include <initializer_list>
-#include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "sim/output_file.hpp"
 #include "sim/state_hash.hpp"
 #include "sim/time.hpp"
 
@@ -18,13 +18,14 @@ namespace mite::sim {
 class Trace {
  public:
   Trace() = default;
-  ~Trace();
   Trace(const Trace&) = delete;
   Trace& operator=(const Trace&) = delete;
 
-  // Starts writing records as JSON lines to `temp_path` (renamed to its final name by the
-  // caller once the run succeeded, so a failed run leaves no half trace behind).
-  void write_jsonl(const std::string& temp_path);
+  // Starts writing records as JSON lines to `path`, created new (sim/output_file.hpp: never
+  // through a link). The caller keeps it out of sight until the run succeeded (the runner
+  // writes it in the run's staging folder), so a failed run leaves no half trace behind.
+  void write_jsonl(const std::string& path);
+  // Writes what is buffered and stops writing (throws std::runtime_error if it cannot).
   void close();
 
   void record(Time t, std::string_view source, std::string_view kind, std::span<const double> values = {});
@@ -40,7 +41,7 @@ class Trace {
  private:
   StateHash hash_;
   std::uint64_t records_ = 0;
-  std::unique_ptr<std::ofstream> out_;
+  std::optional<OutputFile> out_;
 };
 
 }  // namespace mite::sim

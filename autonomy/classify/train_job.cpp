@@ -11,6 +11,7 @@
 #include "autonomy/nn/parallel.hpp"
 #include "autonomy/nn/quantize.hpp"
 #include "autonomy/nn/safetensors.hpp"
+#include "sim/output_file.hpp"
 
 namespace mite::classify {
 namespace {
@@ -226,11 +227,13 @@ TrainOutcome run_train_job(const TrainJob& job, std::ostream& log, const TrainPr
     throw std::invalid_argument("/model/input_size: smaller than the dataset's " + std::to_string(train.height) + " pixels");
   }
   auto model = build_initialised_model(job.model, job.training.seed);
-  std::filesystem::create_directories(job.output_directory);
   log << "training " << display_name(job.model) << " on " << job.dataset.name << " (" << train.size() << " images, "
       << job.training.epochs << " epochs, batch " << job.training.batch_size << ")\n";
   const std::int64_t every = job.progress_every;
   const auto progress = [&](const EpochReport& r, std::int64_t batch, std::int64_t batches) {
+    if (job.interrupt && job.interrupt->load())
+      throw TrainingInterrupted("interrupted in epoch " + std::to_string(r.epoch) + ", batch " + std::to_string(batch) + " of " +
+                                std::to_string(batches) + "; nothing written");
     if (on_batch) {
       on_batch(r, batch, batches);
       return;
@@ -252,6 +255,7 @@ TrainOutcome run_train_job(const TrainJob& job, std::ostream& log, const TrainPr
   outcome.test = evaluate(*model, test, job.training.preprocess);
   log << "test top-1 " << percent(outcome.test.top1) << " on " << outcome.test.images << " images\n";
 
+  std::filesystem::create_directories(job.output_directory);
   outcome.weights_path = (std::filesystem::path(job.output_directory) / "weights.safetensors").string();
   nn::save_model(*model, outcome.weights_path,
                  {{"mite.model", spec_to_json(job.model).dump()},
@@ -259,7 +263,7 @@ TrainOutcome run_train_job(const TrainJob& job, std::ostream& log, const TrainPr
                   {"mite.dataset", job.dataset.name},
                   {"mite.dataset_image_size", std::to_string(train.height)},
                   {"mite.test_accuracy", std::to_string(outcome.test.top1)}});
-  std::ofstream csv(std::filesystem::path(job.output_directory) / "training.csv");
+  std::ostringstream csv;
   csv << "epoch,learning_rate,train_loss,train_accuracy,test_accuracy,images_per_second\n";
   json curves = json::array();
   for (const EpochReport& r : outcome.epochs) {
@@ -275,7 +279,9 @@ TrainOutcome run_train_job(const TrainJob& job, std::ostream& log, const TrainPr
                        {"epochs", curves},
                        {"test", {{"images", outcome.test.images}, {"top1", outcome.test.top1}, {"per_class", outcome.test.per_class}}},
                        {"weights", outcome.weights_path}};
-  std::ofstream(std::filesystem::path(job.output_directory) / "report.json") << report.dump(2) << "\n";
+  // Each written whole, never through a link planted in the folder (sim/output_file.hpp).
+  sim::write_file_atomic((std::filesystem::path(job.output_directory) / "training.csv").string(), csv.str());
+  sim::write_file_atomic((std::filesystem::path(job.output_directory) / "report.json").string(), report.dump(2) + "\n");
   return outcome;
 }
 

@@ -1,9 +1,11 @@
 #pragma once
 // `mite train CONFIG.json` and `mite eval WEIGHTS`: a validated training configuration, the run
 // that writes weights + curves + report, and loading a trained classifier back with its spec.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,14 @@ struct TrainJob {
   std::string output_directory = "mite-train";
   std::int64_t progress_every = 50;  // batches between progress lines; 0 = only epoch lines
   int threads = 1;                   // nn worker threads; the weights do not depend on it
+  // Polled after every batch: once true, training stops with TrainingInterrupted, writing nothing.
+  const std::atomic<bool>* interrupt = nullptr;
+};
+
+// Training stopped on TrainJob::interrupt (a signal, `mite train`); nothing was written.
+class TrainingInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // Validates every key (type, range, unknown keys with a did-you-mean); a problem throws
@@ -44,7 +54,8 @@ struct TrainOutcome {
   std::string weights_path;
 };
 
-// Trains, prints progress lines to `log`, writes into the output directory: weights.safetensors
+// Trains, prints progress lines to `log`, then writes into the output directory (created only
+// then, so a job that fails or is interrupted leaves nothing): weights.safetensors
 // (metadata: model spec, preprocessing, dataset and its image size, test accuracy), training.csv (one row per epoch),
 // report.json (config, curves, final test and per-class accuracy). With `on_batch`, every batch
 // is reported to it instead of the periodic batch lines in `log` (a live progress line).

@@ -1,6 +1,7 @@
 #include "autonomy/navigate/kitti_io.hpp"
 
 #include "render/image_codecs.hpp"
+#include "sim/output_file.hpp"
 
 #include <opencv2/imgcodecs.hpp>  // the cv::IMREAD_* flags only
 
@@ -9,6 +10,7 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -75,18 +77,13 @@ std::string format_number(double v) {
   return buffer;
 }
 
-void write_matrix(std::ofstream& out, const ProjectionMatrix& m) {
+void write_matrix(std::ostream& out, const ProjectionMatrix& m) {
   for (int k = 0; k < 12; ++k) {
     if (k > 0) out << ' ';
     out << format_number(m(k / 4, k % 4));
   }
 }
 
-std::ofstream open_for_writing(const fs::path& path) {
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) fail(path, 0, "cannot open for writing");
-  return out;
-}
 
 std::string two_digit(int id) {
   char buffer[16];
@@ -130,13 +127,13 @@ KittiCalibration read_kitti_calibration(const fs::path& path) {
 
 void write_kitti_calibration(const fs::path& path, const KittiCalibration& calibration) {
   if (calibration.entries.count("P0") == 0) fail(path, 0, "refusing to write a calibration without P0");
-  auto out = open_for_writing(path);
+  std::ostringstream out;
   for (const auto& [name, matrix] : calibration.entries) {
     out << name << ": ";
     write_matrix(out, matrix);
     out << '\n';
   }
-  if (!out) fail(path, 0, "write failed");
+  sim::write_file_atomic(path.string(), out.str());
 }
 
 Trajectory read_kitti_poses(const fs::path& path) {
@@ -152,7 +149,7 @@ Trajectory read_kitti_poses(const fs::path& path) {
 }
 
 void write_kitti_poses(const fs::path& path, const Trajectory& poses) {
-  auto out = open_for_writing(path);
+  std::ostringstream out;
   for (const Pose& pose : poses) {
     ProjectionMatrix m;
     m.leftCols<3>() = pose.linear();
@@ -160,13 +157,13 @@ void write_kitti_poses(const fs::path& path, const Trajectory& poses) {
     write_matrix(out, m);
     out << '\n';
   }
-  if (!out) fail(path, 0, "write failed");
+  sim::write_file_atomic(path.string(), out.str());
 }
 
 void write_kitti_times(const fs::path& path, const std::vector<double>& times) {
-  auto out = open_for_writing(path);
+  std::ostringstream out;
   for (double t : times) out << format_number(t) << '\n';
-  if (!out) fail(path, 0, "write failed");
+  sim::write_file_atomic(path.string(), out.str());
 }
 
 KittiPaths kitti_paths(const fs::path& root, int sequence_id) {
@@ -249,7 +246,7 @@ void write_kitti_sequence(const fs::path& root, int sequence_id, const std::vect
   for (std::size_t i = 0; i < images.size(); ++i) {
     const fs::path file = image_dir / frame_name(i);
     if (images[i].empty() || images[i].type() != CV_8UC1) fail(file, 0, "refusing to write: not an 8-bit single-channel image");
-    if (!render::imwrite_file(file.string(), images[i])) fail(file, 0, "cannot write image");
+    render::write_png_file(file.string(), images[i]);
   }
   write_kitti_calibration(paths.sequence_directory / "calib.txt", calibration);
   std::vector<double> times;

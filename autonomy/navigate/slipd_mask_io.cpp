@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/output_file.hpp"
+
 namespace mite::navigate {
 
 namespace {
@@ -38,8 +40,7 @@ bool parse_double(const std::string& token, double& out) {
 void save_slipd_mask(const std::filesystem::path& path, const SlipdMask& mask) {
   const auto problems = mask.validate();
   if (!problems.empty()) fail(path, 0, "refusing to save an invalid mask: " + problems.front());
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) fail(path, 0, "cannot open for writing");
+  std::ostringstream out;
   out << kMagic << ' ' << kVersion << '\n';
   out << "patch_size " << mask.patch_size << '\n';
   out << "leak " << format_number(mask.leak) << '\n';
@@ -51,7 +52,7 @@ void save_slipd_mask(const std::filesystem::path& path, const SlipdMask& mask) {
     }
     out << '\n';
   }
-  if (!out) fail(path, 0, "write failed");
+  sim::write_file_atomic(path.string(), out.str());
 }
 
 SlipdMask load_slipd_mask(const std::filesystem::path& path, int expected_patch_size) {

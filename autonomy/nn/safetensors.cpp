@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "sim/output_file.hpp"
 
 namespace mite::nn {
 
@@ -191,10 +192,7 @@ std::vector<std::uint8_t> serialise_safetensors(const SafetensorsFile& file) {
 
 void write_safetensors(const std::string& path, const SafetensorsFile& file) {
   const std::vector<std::uint8_t> bytes = serialise_safetensors(file);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw std::runtime_error(path + ": write failed");
+  sim::write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 SafetensorsFile state_to_safetensors(Layer& model, std::map<std::string, std::string> metadata) {

@@ -331,9 +331,7 @@ SlipdTrainOutcome run_slipd_training(const SlipdTrainConfig& c, std::ostream& lo
   if (ec) throw std::runtime_error("cannot create output folder " + c.output_directory + ": " + ec.message());
   outcome.mask_path = (fs::path(c.output_directory) / "mask.txt").string();
   outcome.report_path = (fs::path(c.output_directory) / "report.json").string();
-  const std::string mask_temp = temp_name_for(outcome.mask_path);
-  navigate::save_slipd_mask(mask_temp, result.mask);
-  commit_file(mask_temp, outcome.mask_path);
+  navigate::save_slipd_mask(outcome.mask_path, result.mask);
   write_file_atomic((fs::path(c.output_directory) / "training.csv").string(), csv);
 
   const std::size_t heldout_pairs = heldout_views.size() - static_cast<std::size_t>(c.pair_gap);

@@ -16,6 +16,7 @@
 #include "scenarios/learn/quadrotor_transitions.hpp"
 #include "scenarios/learn/read_model_settings.hpp"
 #include "scenarios/output_files.hpp"
+#include "scenarios/seed_option.hpp"
 #include "scenarios/read_robots.hpp"
 #include "sim/sha256.hpp"
 
@@ -244,7 +245,7 @@ RegisteredCommand add_filter_study_command(CLI::App& app) {
                                                  "transitions: k-means filtered vs random subsets (docs/LEARNING.md)");
   cmd->add_option("EXPERIMENT", args->path, "Filter-study experiment JSON file")->required();
   cmd->add_option("--out", args->out_dir, "Output directory (default: the experiment's /outputs/dir, else out/NAME)");
-  cmd->add_option("--seed", args->seed, "Replace the experiment's /seed");
+  add_seed_option(cmd, args->seed, "Replace the experiment's /seed (an integer in [0, 2^64 - 1])");
   cmd->add_option("--set", args->sets, "Override one value before validation: /json/pointer=value (repeatable)")
       ->type_name("PTR=VALUE");
   return {cmd, [args] { return run_filter_study_command(*args); }};

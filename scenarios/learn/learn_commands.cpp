@@ -14,6 +14,7 @@
 #include "scenarios/learn/learn_run.hpp"
 #include "scenarios/learn/learn_scenario.hpp"
 #include "scenarios/output_files.hpp"
+#include "scenarios/seed_option.hpp"
 
 namespace mite::scenarios {
 namespace {
@@ -83,7 +84,7 @@ std::vector<RegisteredCommand> add_learn_commands(CLI::App& app) {
                                             "model.json and, for an MLP ensemble, model.safetensors");
   learn->add_option("SCENARIO", args->path, "Learn scenario JSON file (see docs/LEARNING.md)")->required();
   learn->add_option("--out", args->out_dir, "Output directory (default: the scenario's /outputs/dir, else out/NAME)");
-  learn->add_option("--seed", args->seed, "Replace the scenario's /seed");
+  add_seed_option(learn, args->seed, "Replace the scenario's /seed (an integer in [0, 2^64 - 1])");
   learn->add_option("--set", args->sets, "Override one value before validation: /json/pointer=value (repeatable), "
                                          "e.g. --set /learn/iterations=3")
       ->type_name("PTR=VALUE");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -21,7 +22,10 @@ using nlohmann::json;
 
 constexpr std::size_t kMaxThumbnails = 12;
 constexpr std::uintmax_t kMaxThumbnailBytes = 1u << 20;
-constexpr std::uintmax_t kMaxCsvBytes = 64u << 20;
+// A CSV (energy over time, a trajectory) is plotted from at most this many rows: every k-th row,
+// k = ceil(rows / kMaxPlotRows), and the last, so the page and the memory to build it stay the
+// same size however long the run (docs/REPORT_HTML.md).
+constexpr std::size_t kMaxPlotRows = 2000;
 
 std::string read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -74,17 +78,23 @@ struct Csv {
   std::vector<std::vector<double>> columns;  // NaN for empty cells
 };
 
+// The CSV at `path`, read line by line and thinned to kMaxPlotRows rows.
 Csv read_csv(const fs::path& path) {
   Csv csv;
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) > kMaxCsvBytes) return csv;
-  std::istringstream in(read_file(path));
+  if (!fs::is_regular_file(path, ec)) return csv;
+  std::ifstream counting(path, std::ios::binary);
+  const auto newlines = static_cast<std::size_t>(std::count(std::istreambuf_iterator<char>(counting), std::istreambuf_iterator<char>(), '\n'));
+  const std::size_t rows = newlines > 0 ? newlines - 1 : 0;  // after the header
+  const std::size_t stride = rows > kMaxPlotRows ? (rows + kMaxPlotRows - 1) / kMaxPlotRows : 1;
+  std::ifstream in(path, std::ios::binary);
   std::string line;
   if (!std::getline(in, line)) return csv;
   std::stringstream head(line);
   for (std::string name; std::getline(head, name, ',');) csv.header.push_back(name);
   csv.columns.resize(csv.header.size());
-  while (std::getline(in, line)) {
+  for (std::size_t index = 0; std::getline(in, line); ++index) {
+    if (index % stride != 0 && index + 1 != rows) continue;
     std::stringstream row(line);
     std::string cell;
     for (std::size_t c = 0; c < csv.header.size(); ++c) {

@@ -46,7 +46,7 @@ ResultsLog::ResultsLog(std::string path) : path_(std::move(path)) {
     if (!lines_.emplace(id, std::move(line)).second)
       throw std::runtime_error(path_ + ":" + std::to_string(line_number) + ": run " + id + " appears twice");
   }
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);  // a link there is refused
   if (fd_ < 0) throw io_error("open", path_);
   if (complete < text.size()) {
     // The last line was torn by a kill during its write: drop it, its run is not finished.
@@ -79,7 +79,7 @@ void ResultsLog::rewrite_sorted() {
   write_file_atomic(path_, content);
   // The old descriptor points at the replaced file; reopen so later appends go to the new one.
   ::close(fd_);
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
   if (fd_ < 0) throw io_error("open", path_);
 }
 

@@ -15,12 +15,12 @@
 namespace mite::scenarios {
 namespace {
 
-volatile sig_atomic_t g_interrupted = 0;
-extern "C" void on_interrupt(int) { g_interrupted = 1; }
+volatile sig_atomic_t g_interrupted = 0;  // the signal that interrupted the sweep, else 0
+extern "C" void on_interrupt(int signal_number) { g_interrupted = signal_number; }
 extern "C" void on_child(int) {}
 
 sigset_t g_saved_mask;
-struct sigaction g_saved_int, g_saved_term, g_saved_chld;
+struct sigaction g_saved_int, g_saved_term, g_saved_hup, g_saved_chld;
 
 }  // namespace
 
@@ -37,6 +37,7 @@ ChildProcesses::ChildProcesses() {
   sigemptyset(&block);
   sigaddset(&block, SIGINT);
   sigaddset(&block, SIGTERM);
+  sigaddset(&block, SIGHUP);
   sigaddset(&block, SIGCHLD);
   ::sigprocmask(SIG_BLOCK, &block, &g_saved_mask);
   struct sigaction sa {};
@@ -44,6 +45,7 @@ ChildProcesses::ChildProcesses() {
   sa.sa_handler = on_interrupt;  // no SA_RESTART: the wait must return
   ::sigaction(SIGINT, &sa, &g_saved_int);
   ::sigaction(SIGTERM, &sa, &g_saved_term);
+  ::sigaction(SIGHUP, &sa, &g_saved_hup);
   sa.sa_handler = on_child;
   sa.sa_flags = SA_NOCLDSTOP;
   ::sigaction(SIGCHLD, &sa, &g_saved_chld);
@@ -55,6 +57,7 @@ ChildProcesses::~ChildProcesses() {
   for (const auto& [pid, tag] : children_) ::waitpid(pid, nullptr, 0);
   ::sigaction(SIGINT, &g_saved_int, nullptr);
   ::sigaction(SIGTERM, &g_saved_term, nullptr);
+  ::sigaction(SIGHUP, &g_saved_hup, nullptr);
   ::sigaction(SIGCHLD, &g_saved_chld, nullptr);
   ::sigprocmask(SIG_SETMASK, &g_saved_mask, nullptr);
 }
@@ -72,9 +75,11 @@ void ChildProcesses::start(std::size_t tag, const std::vector<std::string>& argv
     if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
+    ::signal(SIGHUP, SIG_DFL);
     ::signal(SIGCHLD, SIG_DFL);
     ::sigprocmask(SIG_SETMASK, &g_saved_mask, nullptr);
-    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // The run's folder was made afresh for it: the log is created new, never through a link.
+    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
     const int in = ::open("/dev/null", O_RDONLY);
     if (log < 0 || in < 0) ::_exit(126);
     ::dup2(in, 0);
@@ -106,6 +111,7 @@ std::optional<FinishedChild> ChildProcesses::wait_any(int timeout_ms) {
     sigset_t wait_mask = g_saved_mask;
     sigdelset(&wait_mask, SIGINT);
     sigdelset(&wait_mask, SIGTERM);
+    sigdelset(&wait_mask, SIGHUP);
     sigdelset(&wait_mask, SIGCHLD);
     if (timeout_ms < 0) {
       ::sigsuspend(&wait_mask);
@@ -127,6 +133,7 @@ std::optional<FinishedChild> ChildProcesses::wait_any_uninterruptible() {
 }
 
 bool ChildProcesses::interrupted() const { return g_interrupted != 0; }
+int ChildProcesses::interrupt_signal() const { return g_interrupted; }
 
 void ChildProcesses::interrupt_all() {
   for (const auto& [pid, tag] : children_) ::kill(pid, SIGINT);

@@ -18,7 +18,7 @@ struct FinishedChild {
 
 class ChildProcesses {
  public:
-  // Installs SIGINT/SIGTERM (sets the interrupt flag) and SIGCHLD handlers for this object's
+  // Installs SIGINT/SIGTERM/SIGHUP (set the interrupt flag) and SIGCHLD handlers for this object's
   // lifetime, with those signals blocked except while waiting, so none is missed.
   ChildProcesses();
   ~ChildProcesses();
@@ -36,6 +36,7 @@ class ChildProcesses {
   // Waits for a child, ignoring interrupts (after interrupt_all, to collect every child).
   std::optional<FinishedChild> wait_any_uninterruptible();
   bool interrupted() const;
+  int interrupt_signal() const;  // the signal that interrupted, 0 if none
   // Forwards SIGINT to every running child (each then exits with 130, writing nothing).
   void interrupt_all();
 

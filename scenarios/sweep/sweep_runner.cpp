@@ -161,7 +161,7 @@ int SweepFolder::finish(const BatchOutcome& outcome, double wall_s) {
   if (outcome.interrupted) {
     std::fprintf(stderr, "mite: sweep interrupted: %zu of %zu runs finished and kept in %s; `mite sweep %s --out %s --resume` runs the rest\n",
                  finished(), plan_.size(), results_path.c_str(), spec_.source.c_str(), out_.c_str());
-    return kExitInterrupted;
+    return outcome.signal ? 128 + outcome.signal : kExitInterrupted;
   }
   log_->rewrite_sorted();
   const ojson summary = summarise(spec_, plan_, log_->lines());
@@ -220,6 +220,7 @@ BatchOutcome run_batch(const SweepSpec& spec, const std::vector<PlannedRun>& pla
       children.interrupt_all();
       while (auto rest = children.wait_any_uninterruptible()) record(*rest);
       outcome.interrupted = true;
+      outcome.signal = children.interrupt_signal();
       break;
     }
     record(*done);

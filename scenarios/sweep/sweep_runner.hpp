@@ -37,6 +37,7 @@ nlohmann::ordered_json result_line(const SweepSpec& spec, const PlannedRun& run,
 
 struct BatchOutcome {
   bool interrupted = false;
+  int signal = 0;  // the signal that interrupted it, when known: the exit code is 128 + signal
   std::size_t simulation_failures = 0;
   std::vector<std::string> failures;  // runs that could not finish, with where to look
 };

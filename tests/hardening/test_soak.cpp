@@ -2,17 +2,25 @@
 // two simulated minutes, with the drainer's battery made small enough to run out at about a
 // minute: the report must add up (totals = categories = components, battery = capacity - used,
 // the CSV ends where the report does), and the robot whose battery ran out must stop.
+// And memory flat in simulated time: a cheap run of 10^5 simulated seconds, its RSS sampled.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "tests/support/process.hpp"
+#include "tests/sweep/sweep_test_support.hpp"
 
 namespace {
 
@@ -143,6 +151,41 @@ TEST_F(ShortSoak, TheDrainedRobotStopsAndTheOthersGoOn) {
   const std::size_t tot = static_cast<std::size_t>(std::find(header.begin(), header.end(), "total_j") - header.begin());
   for (const auto& row : rows)
     if (row[1] > depleted_at) expect_joules_eq(row[tot], drainer["energy"]["total_j"].get<double>(), "drainer after depletion");
+}
+
+// VmRSS of process `pid` in KiB, or -1 once it has exited.
+long rss_kib(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+// 10^5 simulated seconds of one floating body (no contacts, dt 0.1 s: 10^6 physics steps),
+// with 2 x 10^5 energy rows. Before the rows were written as the run went, they were kept until
+// the end: RSS grew by about 70 bytes a row (14 MB here, 7 GB for 10^7 s at 0.1 s rows). Now the
+// RSS late in the run must be within 2 MiB of the RSS a tenth of the way in.
+TEST(MemorySoak, RssIsFlatOverAHundredThousandSimulatedSeconds) {
+  const std::string out = mite::testing::make_temp_dir("memory_soak") + "/out";
+  const auto p = mite::testing::start_mite(
+      {"run", std::string(MITE_SOURCE_DIR) + "/tests/hardening/data/long_float.json", "--out", out, "--quiet"});
+  std::vector<long> samples;
+  int status = 0;
+  while (::waitpid(p.pid, &status, WNOHANG) == 0) {
+    const long kib = rss_kib(p.pid);
+    if (kib > 0) samples.push_back(kib);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << mite::testing::read_text_file(p.err_path);
+  ASSERT_GE(samples.size(), 50u) << "the run was too short to sample";
+  const long early = samples[samples.size() / 10];
+  const long late = *std::max_element(samples.begin() + static_cast<std::ptrdiff_t>(samples.size() / 2), samples.end());
+  EXPECT_LE(late - early, 2048) << "RSS grew from " << early << " KiB at a tenth of the run to " << late << " KiB ("
+                                << samples.size() << " samples)";
+  // The rows are all there: one at t = 0 and every 0.5 s to the end.
+  std::ifstream csv(out + "/energy_float.csv");
+  const auto lines = std::count(std::istreambuf_iterator<char>(csv), std::istreambuf_iterator<char>(), '\n');
+  EXPECT_EQ(lines, 1 + 200001);
 }
 
 }  // namespace

@@ -37,12 +37,14 @@ TEST(Trace, HashDependsOnEveryField) {
 
 TEST(Trace, WritesOneJsonLinePerRecord) {
   const std::string path = ::testing::TempDir() + "/trace_test.jsonl";
+  std::remove(path.c_str());
   {
     Trace tr;
     tr.write_jsonl(path);
     tr.record(5, "world", "state", {0.5, -1.0});
     tr.record(7, "robot \"0\"", "depleted");
     EXPECT_EQ(tr.records(), 2u);
+    tr.close();
   }
   std::ifstream in(path);
   std::string l1, l2, l3;

@@ -1,4 +1,4 @@
-// Sweeps end to end: the same results for any -j; an interrupted sweep (SIGINT, SIGKILL, a
+// Sweeps end to end: the same results for any -j; an interrupted sweep (SIGINT, SIGTERM, SIGHUP, SIGKILL, a
 // torn last line) resumed to exactly the results of an uninterrupted one; resume rules.
 #include <signal.h>
 
@@ -115,8 +115,8 @@ void interrupt_and_resume(const std::string& reference_dir, int signal_number, b
   ::kill(sweep.pid, signal_number);
   const int code = wait_exit_code(sweep);
   const auto kept = complete_lines(results);
-  if (signal_number == SIGINT) {
-    EXPECT_EQ(code, 130) << read_text_file(sweep.err_path);
+  if (signal_number != SIGKILL) {  // SIGINT, SIGTERM, SIGHUP: stopped in order, exit 128 + the signal
+    EXPECT_EQ(code, 128 + signal_number) << read_text_file(sweep.err_path);
     EXPECT_NE(read_text_file(sweep.err_path).find("--resume"), std::string::npos);
   } else {
     EXPECT_EQ(code, 128 + SIGKILL);
@@ -137,6 +137,10 @@ void interrupt_and_resume(const std::string& reference_dir, int signal_number, b
 }
 
 TEST_F(SweepRuns, SigintKeepsFinishedRunsAndResumeCompletesExactlyOnce) { interrupt_and_resume(*reference_dir_, SIGINT, false); }
+
+TEST_F(SweepRuns, SigtermKeepsFinishedRunsAndResumeCompletesExactlyOnce) { interrupt_and_resume(*reference_dir_, SIGTERM, false); }
+
+TEST_F(SweepRuns, SighupKeepsFinishedRunsAndResumeCompletesExactlyOnce) { interrupt_and_resume(*reference_dir_, SIGHUP, false); }
 
 TEST_F(SweepRuns, SigkillKeepsFinishedRunsAndResumeCompletesExactlyOnce) { interrupt_and_resume(*reference_dir_, SIGKILL, false); }
 
