@@ -10,6 +10,8 @@
 
 #include <ode/ode.h>
 
+#include "sim/random.hpp"
+
 namespace mite::sim {
 namespace {
 
@@ -68,13 +70,16 @@ World::World(const WorldParams& params) : params_(params) {
   dWorldSetERP(world_, params.erp);
   dWorldSetCFM(world_, params.cfm);
   dWorldSetContactSurfaceLayer(world_, 1e-4);
-  // ODE's seed is an unsigned long; fold the 64-bit scenario seed into it.
-  ode_random_state_ = static_cast<unsigned long>(params.seed ^ (params.seed >> 32));
+  ode_random_state_ = ode_random_seed(params.seed);
   if (params.ground) {
     dGeomID plane = dCreatePlane(static_space_, 0, 0, 1, 0);
     register_geom(plane, params.ground_surface);
     static_geoms_.push_back(plane);
   }
+}
+
+unsigned long ode_random_seed(std::uint64_t seed) {
+  return static_cast<unsigned long>(RandomStream(seed, "ode").next_u64() & 0xFFFFFFFFull);
 }
 
 World::~World() {

@@ -95,6 +95,13 @@ class PhysicsDivergence : public NumericDivergence {
 
 using BodyIndex = std::size_t;
 
+// The seed of ODE's internal random (dRandSetSeed) for a world of scenario seed `seed`: the
+// first draw of the named stream "ode" (sim/random.hpp), so that every bit of the 64-bit seed
+// counts. ODE's generator is a 32-bit LCG (only the low 32 bits of its state matter), so the
+// value is cut to 32 bits: two seeds share ODE's stream only by a 2^-32 chance, never by
+// construction as when the seed's halves were folded together (1 and 2^32 collided).
+unsigned long ode_random_seed(std::uint64_t seed);
+
 class World {
  public:
   explicit World(const WorldParams& params);

@@ -1,5 +1,6 @@
-// Seeds (issue 20, point 6): `--seed` takes exactly what the scenario's /seed key takes, a
-// decimal integer in [0, 2^64 - 1], on every command that has it.
+// Seeds (issue 20, points 6 and 10): `--seed` takes exactly what the scenario's /seed key takes,
+// a decimal integer in [0, 2^64 - 1], on every command that has it; and 64-bit seeds that once
+// folded to the same 32-bit ODE seed now give different runs.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -54,6 +55,20 @@ TEST(SeedOption, TheLargestSeedIsTaken) {
   const auto r = run_process({MITE_BINARY, "run", kExamples + "/slide.json", "--out", out, "--seed", "18446744073709551615"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(read_text_file(out + "/report.json"))["seed"].get<std::uint64_t>(), 18446744073709551615ull);
+}
+
+std::string trace_hash_of_slide(const std::string& seed) {
+  const std::string out = make_temp_dir("seed_hash") + "/out";
+  const auto r = run_process({MITE_BINARY, "run", kExamples + "/slide.json", "--out", out, "--seed", seed});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(read_text_file(out + "/report.json"))["trace_hash"].get<std::string>();
+}
+
+// slide.json depends on its seed only through ODE's random (its quickstep reorders the
+// contact constraints), which was seeded with the seed's halves XOR-ed together.
+TEST(OdeSeed, SeedsThatFoldedAlikeGiveDifferentTraces) {
+  EXPECT_NE(trace_hash_of_slide("1"), trace_hash_of_slide("4294967296"));
+  EXPECT_NE(trace_hash_of_slide("0"), trace_hash_of_slide("18446744073709551615"));
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <type_traits>
+#include <utility>
 
 #include "sim/world.hpp"
 
@@ -161,4 +163,24 @@ TEST(World, ContactScenesRepeatBitForBitInOneProcess) {
   const auto b = pile_hash(1);
   EXPECT_EQ(a, b);
   (void)other;
+}
+
+// ODE's seed comes from the named stream "ode": seeds that differ only in their upper 32 bits,
+// or are each other's complement, no longer give ODE the same seed (they did when the halves
+// were XOR-folded: 1 and 2^32, 0 and 2^64 - 1, 2^32 + 1 and 0), and the contact scene differs.
+TEST(World, SixtyFourBitSeedsGiveOdeDistinctSeeds) {
+  constexpr std::uint64_t kHigh = 1ull << 32, kAll = ~0ull;
+  const std::pair<std::uint64_t, std::uint64_t> folded_alike[] = {{1, kHigh}, {0, kAll}, {0, kHigh + 1}, {7, (7ull << 32)}};
+  for (const auto& [a, b] : folded_alike) EXPECT_NE(ode_random_seed(a), ode_random_seed(b)) << a << " and " << b;
+  EXPECT_NE(pile_hash(1), pile_hash(kHigh));
+  // Distinct over seeds that differ in one bit, any of the 64, and the value fits ODE's 32 bits.
+  std::set<unsigned long> seen;
+  for (int bit = 0; bit < 64; ++bit) {
+    const unsigned long s = ode_random_seed(1ull << bit);
+    EXPECT_LE(s, 0xFFFFFFFFul);
+    seen.insert(s);
+  }
+  seen.insert(ode_random_seed(0));
+  EXPECT_EQ(seen.size(), 65u);
+  EXPECT_EQ(ode_random_seed(12345), ode_random_seed(12345));
 }
