@@ -21,7 +21,7 @@ struct Csv {
   std::vector<std::vector<double>> columns;  // NaN for empty cells
   const std::vector<double>* column(const std::string& name) const;  // null when absent
 };
-// A numeric CSV with a header row; empty when missing or larger than 64 MiB.
+// A numeric CSV with a header row, thinned to at most 2000 rows; empty when missing.
 Csv read_csv(const std::filesystem::path& path);
 
 }  // namespace mite::scenarios::report_inputs
