@@ -1,5 +1,6 @@
 #include "energy/account.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,9 +11,10 @@
 namespace mite::energy {
 
 std::vector<std::string> validate(const BatteryParams& battery) {
-  // 9223 J is just inside int64 femtojoules (9.223e18 fJ); one femtojoule is the resolution.
-  if (!(std::isfinite(battery.capacity_j) && battery.capacity_j >= 1e-15 && battery.capacity_j < 9223.0))
-    return {"capacity_j: expected a number of joules in [1e-15, 9223), got " + format_double(battery.capacity_j)};
+  if (!(std::isfinite(battery.capacity_j) && battery.capacity_j >= kMinBatteryCapacityJ &&
+        battery.capacity_j <= kMaxBatteryCapacityJ))
+    return {"capacity_j: expected a number in [" + format_double(kMinBatteryCapacityJ) + ", " +
+            format_double(kMaxBatteryCapacityJ) + "] J, got " + format_double(battery.capacity_j)};
   return {};
 }
 
@@ -36,7 +38,7 @@ std::vector<double> EnergyAccount::active_watts() const {
   return watts;
 }
 
-void EnergyAccount::book_draws(sim::Time duration) {
+void EnergyAccount::book_draws(sim::Time duration, std::optional<Femtojoules> at_most) {
   if (duration == 0) return;
   // Price every draw before booking any, so an overflow leaves the account unchanged.
   std::vector<Femtojoules> energies;
@@ -45,6 +47,16 @@ void EnergyAccount::book_draws(sim::Time duration) {
   for (const auto& [key, w] : draws_) {
     energies.push_back(energy_of_draw(w, duration));
     sum = checked_add(sum, energies.back());
+  }
+  if (at_most && sum > *at_most) {
+    // The interval ends at the crossing nanosecond, whose last fraction the battery could not
+    // supply: the draws get what was left, in booking order.
+    Femtojoules left = *at_most;
+    for (Femtojoules& e : energies) {
+      e = std::min(e, left);
+      left -= e;
+    }
+    sum = *at_most;
   }
   checked_add(ledger_.total(), sum);  // throws before anything is booked
   std::size_t i = 0;
@@ -65,7 +77,7 @@ void EnergyAccount::book_draws_until(sim::Time now) {
     if (delivers_at_least(watts, duration, remaining_)) {
       // The battery empties inside this interval: book up to the crossing nanosecond only.
       const sim::Time crossing = time_to_deliver(remaining_, watts).value();
-      book_draws(crossing);
+      book_draws(crossing, remaining_);
       mark_depleted(booked_until_ + crossing);
       booked_until_ = now;
       return;
@@ -96,25 +108,38 @@ void EnergyAccount::set_draw(sim::Time now, Category category, std::string_view 
   if (watts < 0.0) throw std::invalid_argument(who + ": a constant draw must be >= 0 W, got " + format_double(watts));
   book_draws_until(now);
   std::pair<Category, std::string> key{category, std::string(component)};
-  if (watts == 0.0) draws_.erase(key);
+  if (watts == 0.0 || depleted_at_) draws_.erase(key);  // an empty battery supplies no power
   else draws_[std::move(key)] = watts;
   fire_pending_callbacks();
 }
 
-void EnergyAccount::book_usage(sim::Time now, const Usage& usage, Femtojoules energy) {
-  ledger_.record(usage.category, usage.component, usage.unit, usage.count, energy);
-  if (capacity_) {
-    remaining_ = checked_add(remaining_, -energy);
-    if (!depleted_at_ && remaining_ <= 0) mark_depleted(now);
+Femtojoules EnergyAccount::book_usage(sim::Time now, const Usage& usage, Femtojoules energy) {
+  if (!capacity_) {
+    ledger_.record(usage.category, usage.component, usage.unit, usage.count, energy);
+    return energy;
   }
+  if (depleted_at_) return 0;  // an empty battery supplies nothing
+  Femtojoules booked = energy;
+  std::int64_t count = usage.count;
+  if (energy >= remaining_) {
+    // The charge that empties the battery gets what was left, and its count the same share
+    // (rounded down): the rest of the work was never paid for.
+    booked = remaining_;
+    if (booked < energy)
+      count = static_cast<std::int64_t>(static_cast<__int128>(usage.count) * booked / energy);
+  }
+  ledger_.record(usage.category, usage.component, usage.unit, count, booked);
+  remaining_ -= booked;
+  if (remaining_ == 0) mark_depleted(now);
+  return booked;
 }
 
 Femtojoules EnergyAccount::charge(sim::Time now, const Usage& usage, const CostModel& model) {
   const Femtojoules energy = price(usage, model);
   book_draws_until(now);
-  book_usage(now, usage, energy);
+  const Femtojoules booked = book_usage(now, usage, energy);
   fire_pending_callbacks();
-  return energy;
+  return booked;
 }
 
 Femtojoules EnergyAccount::charge(sim::Time now, const std::vector<Usage>& usages, const CostModel& model) {
@@ -127,9 +152,10 @@ Femtojoules EnergyAccount::charge(sim::Time now, const std::vector<Usage>& usage
     total = checked_add(total, energies.back());
   }
   book_draws_until(now);
-  for (std::size_t i = 0; i < usages.size(); ++i) book_usage(now, usages[i], energies[i]);
+  Femtojoules booked = 0;
+  for (std::size_t i = 0; i < usages.size(); ++i) booked += book_usage(now, usages[i], energies[i]);
   fire_pending_callbacks();
-  return total;
+  return booked;
 }
 
 void EnergyAccount::advance(sim::Time now) {

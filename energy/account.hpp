@@ -24,8 +24,14 @@
 
 namespace mite::energy {
 
+// The one rule for a battery's capacity, here and in the scenario reader: [1e-15, 9000] J.
+// One femtojoule is the books' resolution; 9000 J keeps every total well inside int64
+// femtojoules (about 9223 J).
+inline constexpr double kMinBatteryCapacityJ = 1e-15;
+inline constexpr double kMaxBatteryCapacityJ = 9000.0;
+
 struct BatteryParams {
-  double capacity_j = 0.0;  // J, finite, > 0 and below 9223 J (the femtojoule range); no default
+  double capacity_j = 0.0;  // J, in [kMinBatteryCapacityJ, kMaxBatteryCapacityJ]; no default
 };
 
 // Problems with `battery`, each starting with the field name; empty if usable.
@@ -52,9 +58,11 @@ class EnergyAccount {
   // (std::invalid_argument otherwise).
 
   // Sets the constant draw of (category, component) to `watts` (finite, >= 0) from `now` on;
-  // 0 removes it. Booked in the ledger with unit `ns`.
+  // 0 removes it. Booked in the ledger with unit `ns`. Once depleted, no draw is kept.
   void set_draw(sim::Time now, Category category, std::string_view component, double watts);
-  // Prices `usage` with `model`, books it at `now` and returns its femtojoules.
+  // Prices `usage` with `model`, books it at `now` and returns the femtojoules booked: its
+  // price, or, for the charge that empties the battery, what was left (its count cut in the
+  // same share), and 0 once the battery is empty.
   Femtojoules charge(sim::Time now, const Usage& usage, const CostModel& model);
   Femtojoules charge(sim::Time now, const std::vector<Usage>& usages, const CostModel& model);
   // Books draws up to `now`.
@@ -62,22 +70,24 @@ class EnergyAccount {
   // advance(now), then the cumulative totals at `now`.
   EnergySample sample(sim::Time now);
 
-  // The exact nanosecond at which the current draws empty the battery: at that time remaining
-  // <= 0, one nanosecond earlier remaining > 0. std::nullopt for an unlimited supply, when no
+  // The exact nanosecond at which the current draws empty the battery: booked up to it the
+  // draws would deliver at least what is left (remaining becomes 0), one nanosecond earlier
+  // remaining > 0. std::nullopt for an unlimited supply, when no
   // draw is active, when the draws would take longer than sim::kTimeMax, or once depleted.
   std::optional<sim::Time> depletion_time() const;
 
-  // Callbacks run once, in registration order, when the battery first reaches <= 0 (from a
-  // draw, at the exact crossing nanosecond, or from a discrete charge, at its time). At that
-  // instant every constant draw is switched off, since an empty battery supplies no power;
-  // callbacks may then set draws or charge again (booked as overdraw, remaining < 0).
-  // Callbacks registered after depletion are never run.
+  // Callbacks run once, in registration order, when the battery first reaches 0 (from a draw,
+  // at the exact crossing nanosecond, or from a discrete charge, at its time). Nothing is
+  // drawn after that instant: the draw or charge that crosses zero gets only what was left,
+  // every constant draw is switched off, and later draws and charges book nothing, so spent
+  // never exceeds the capacity and remaining is never negative. Callbacks registered after
+  // depletion are never run.
   void on_depleted(DepletionCallback callback);
 
   bool has_battery() const { return capacity_.has_value(); }
   bool depleted() const { return depleted_at_.has_value(); }
   std::optional<sim::Time> depleted_at() const { return depleted_at_; }
-  // Battery capacity and remaining energy as booked up to booked_until(); 0 without a battery.
+  // Battery capacity and remaining energy (>= 0) as booked up to booked_until(); 0 without a battery.
   Femtojoules capacity() const { return capacity_.value_or(0); }
   Femtojoules remaining() const { return remaining_; }
   // remaining() / capacity() clamped to [0, 1]; 1 for an unlimited supply.
@@ -89,10 +99,11 @@ class EnergyAccount {
 
  private:
   void require_not_before(sim::Time now) const;
-  void book_draws(sim::Time duration);
+  // Books every draw over `duration`; `at_most` caps their sum (the crossing interval).
+  void book_draws(sim::Time duration, std::optional<Femtojoules> at_most = std::nullopt);
   void book_draws_until(sim::Time now);
   void mark_depleted(sim::Time at);
-  void book_usage(sim::Time now, const Usage& usage, Femtojoules energy);
+  Femtojoules book_usage(sim::Time now, const Usage& usage, Femtojoules energy);
   void fire_pending_callbacks();
   std::vector<double> active_watts() const;
 

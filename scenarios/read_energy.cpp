@@ -40,14 +40,17 @@ energy::CostModel read_prices(ObjectReader o, Problems& problems, const energy::
   return m;
 }
 
+// energy/'s one rule for a capacity, so the reader and the account never disagree.
+const Range kBatteryCapacityRange = Range::closed(energy::kMinBatteryCapacityJ, energy::kMaxBatteryCapacityJ);
+
 std::optional<energy::BatteryParams> read_battery(ObjectReader o, Problems& problems) {
   if (!o.present()) {
-    o.number("capacity_j", 0.0, Range::left_open(0.0, 9000.0));  // documents the key
+    o.number("capacity_j", 0.0, kBatteryCapacityRange);  // documents the key
     return std::nullopt;
   }
   const std::size_t before = problems.messages.size();
   energy::BatteryParams b;
-  b.capacity_j = o.required_number("capacity_j", Range::left_open(0.0, 9000.0));
+  b.capacity_j = o.required_number("capacity_j", kBatteryCapacityRange);
   o.finish();
   add_field_problems(problems, o.path(), before, energy::validate(b));
   return b;

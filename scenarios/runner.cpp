@@ -453,8 +453,9 @@ json energy_json(const energy::EnergyAccount& account) {
                           {"component", e.component},
                           {"count", e.count},
                           {"unit", energy::unit_name(e.unit)},
-                          {"joules", joules(e.energy)}});
-  return {{"total_j", joules(ledger.total())}, {"by_category", by_category}, {"components", components}};
+                          {"joules", joules(e.energy)},
+                          {"femtojoules", e.energy}});
+  return {{"total_j", joules(ledger.total())}, {"total_fj", ledger.total()}, {"by_category", by_category}, {"components", components}};
 }
 
 json battery_json(const energy::EnergyAccount& account) {

@@ -16,14 +16,15 @@ Femtojoules remaining_at(EnergyAccount account, sim::Time t) {
 }
 
 TEST(Account, RefusesBadCapacitiesByName) {
-  for (double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), 1e5 /* beyond 9223 J */}) {
+  for (double bad : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), 0.9e-15, 9000.001, 1e5}) {
     const auto problems = validate(BatteryParams{bad});
     ASSERT_EQ(problems.size(), 1u) << bad;
-    EXPECT_EQ(problems[0].rfind("capacity_j:", 0), 0u) << problems[0];
+    EXPECT_EQ(problems[0].rfind("capacity_j: expected a number in [1e-15, 9000] J, got ", 0), 0u) << problems[0];
     EXPECT_THROW(EnergyAccount(BatteryParams{bad}), std::invalid_argument);
   }
   EXPECT_TRUE(validate(BatteryParams{9000.0}).empty());
   EXPECT_EQ(EnergyAccount(BatteryParams{9000.0}).capacity(), 9000 * kFemtojoulesPerJoule);
+  EXPECT_EQ(EnergyAccount(BatteryParams{1e-15}).capacity(), 1);
 }
 
 TEST(Account, DepletionTimeIsExactForAConstantDraw) {
@@ -49,8 +50,52 @@ TEST(Account, DepletionTimeIsExactWhenTheAnswerIsNotAWholeNanosecond) {
   // Analytic: 1e15 fJ / 3e6 fJ per ns = 333'333'333.33 ns, rounded up.
   const auto t = account.depletion_time();
   ASSERT_EQ(t, 333'333'334);
-  EXPECT_LE(remaining_at(account, *t), 0);
+  EXPECT_EQ(remaining_at(account, *t), 0);
   EXPECT_GT(remaining_at(account, *t - 1), 0);
+}
+
+TEST(Account, TheDrawThatCrossesZeroGetsOnlyWhatWasLeft) {
+  // 3 W for 333,333,334 ns would be 1,000,000,002,000,000 fJ: the last nanosecond is cut to
+  // what the 1 J battery still held, shared between the draws in booking order.
+  EnergyAccount account(BatteryParams{1.0});
+  account.set_draw(0, Category::actuation, "leg0", 2.0);
+  account.set_draw(0, Category::idle, "base", 1.0);
+  account.advance(sim::kSecond);
+  EXPECT_EQ(account.depleted_at(), 333'333'334);
+  EXPECT_EQ(account.remaining(), 0);
+  EXPECT_EQ(account.ledger().total(), account.capacity());
+  const LedgerEntry* leg = account.ledger().find(Category::actuation, "leg0", Unit::nanosecond);
+  const LedgerEntry* idle = account.ledger().find(Category::idle, "base", Unit::nanosecond);
+  ASSERT_NE(leg, nullptr);
+  ASSERT_NE(idle, nullptr);
+  EXPECT_EQ(leg->count, 333'333'334);
+  EXPECT_EQ(leg->energy, 666'666'668'000'000);                // 2 W x 333,333,334 ns: all of it
+  EXPECT_EQ(idle->energy, 1'000'000'000'000'000 - leg->energy);  // 1 W: only what was left
+}
+
+TEST(Account, AOneOffChargeThatCrossesZeroGetsOnlyWhatWasLeft) {
+  EnergyAccount account(BatteryParams{1e-3});  // 1 mJ
+  const CostModel prices;  // 1 pJ per fp32 MAC
+  account.charge(0, radio_rx_usage(500'000), prices);  // 0.5 mJ at 1 nJ per bit
+  // 0.6 mJ of compute in two usages: the first (0.4 mJ) is paid in full, the second gets the
+  // 0.1 mJ left of its 0.2 mJ, and half its count.
+  const Femtojoules booked = account.charge(
+      7, std::vector<Usage>{compute_usage("vo", Precision::fp32, 400'000'000), elementwise_usage("vo", 200'000'000)}, prices);
+  EXPECT_EQ(booked, 500'000'000'000);
+  EXPECT_EQ(account.depleted_at(), 7);
+  EXPECT_EQ(account.remaining(), 0);
+  EXPECT_EQ(account.ledger().total(), account.capacity());
+  const LedgerEntry* ops = account.ledger().find(Category::compute, "vo", Unit::elementwise_op);
+  ASSERT_NE(ops, nullptr);
+  EXPECT_EQ(ops->energy, 100'000'000'000);
+  EXPECT_EQ(ops->count, 100'000'000);
+  // Nothing after the depletion instant: charges and draws book nothing.
+  EXPECT_EQ(account.charge(8, radio_tx_usage(1'000), prices), 0);
+  account.set_draw(9, Category::idle, "base", 1.0);
+  account.advance(sim::kSecond);
+  EXPECT_EQ(account.draw_watts(Category::idle, "base"), 0.0);
+  EXPECT_EQ(account.ledger().total(), account.capacity());
+  EXPECT_EQ(account.ledger().find(Category::radio, "tx", Unit::bit_sent), nullptr);
 }
 
 TEST(Account, DepletionTimeAccountsForEarlierChargesAndSeveralDraws) {
@@ -63,7 +108,7 @@ TEST(Account, DepletionTimeAccountsForEarlierChargesAndSeveralDraws) {
   EXPECT_EQ(account.remaining(), 980'000'000'000);
   const auto t = account.depletion_time();
   ASSERT_EQ(t, 2 * sim::kSecond + 9'800'000'000);
-  EXPECT_LE(remaining_at(account, *t), 0);
+  EXPECT_EQ(remaining_at(account, *t), 0);
   EXPECT_GT(remaining_at(account, *t - 1), 0);
 }
 
@@ -85,11 +130,12 @@ TEST(Account, CallbacksFireOnceAtTheCrossingEvenIfTheRunnerAdvancesPastIt) {
   const LedgerEntry* idle = account.ledger().find(Category::idle, "base", Unit::nanosecond);
   ASSERT_NE(idle, nullptr);
   EXPECT_EQ(idle->count, sim::kSecond);
-  // Later charges are booked as overdraw but never fire again.
-  account.charge(6 * sim::kSecond, radio_tx_usage(10), CostModel{});
+  // Later charges book nothing (an empty battery supplies nothing) and never fire again.
+  EXPECT_EQ(account.charge(6 * sim::kSecond, radio_tx_usage(10), CostModel{}), 0);
   account.advance(7 * sim::kSecond);
   EXPECT_EQ(fired.size(), 2u);
-  EXPECT_LT(account.remaining(), 0);
+  EXPECT_EQ(account.remaining(), 0);
+  EXPECT_EQ(account.ledger().total(), kFemtojoulesPerJoule);
   EXPECT_EQ(account.depletion_time(), std::nullopt);
   EXPECT_EQ(account.battery_fraction(), 0.0);
 }
@@ -104,13 +150,16 @@ TEST(Account, ADiscreteChargeThatEmptiesTheBatteryDepletesAtItsTime) {
   });
   account.set_draw(0, Category::idle, "base", 1e-6);
   const CostModel prices;
-  // 0.5 s of idle is 0.5 uJ; then offloading one frame costs 1.31072 mJ, more than is left.
+  // 0.5 s of idle is 0.5 uJ; then offloading one frame costs 1.31072 mJ, more than is left:
+  // the uplink gets what was left, and the share of its bits that energy paid for.
   const Femtojoules fj = account.charge(sim::kSecond / 2, radio_tx_usage(128 * 128 * 8), prices);
-  EXPECT_EQ(fj, 1'310'720'000'000);
+  EXPECT_EQ(fj, 1'000'000'000'000 - 500'000'000);
   EXPECT_EQ(fired, 1);
   EXPECT_EQ(when, sim::kSecond / 2);
   EXPECT_TRUE(account.depleted());
-  EXPECT_EQ(account.remaining(), 1'000'000'000'000 - 500'000'000 - 1'310'720'000'000);
+  EXPECT_EQ(account.remaining(), 0);
+  EXPECT_EQ(account.ledger().total(), account.capacity());
+  EXPECT_EQ(account.ledger().find(Category::radio, "tx", Unit::bit_sent)->count, 128 * 128 * 8 * fj / 1'310'720'000'000);
   EXPECT_EQ(account.draw_watts(Category::idle, "base"), 0.0);
   EXPECT_EQ(account.depletion_time(), std::nullopt);
 }

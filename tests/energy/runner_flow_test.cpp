@@ -139,7 +139,7 @@ TEST(RunnerFlow, OffloadingEmptiesTheBatteryFirst) {
 
   for (const Outcome* o : {&onboard, &offload}) {
     EXPECT_EQ(o->ledger_total, o->battery_used);
-    EXPECT_GE(o->battery_used, 10'000'000'000'000);
+    EXPECT_EQ(o->battery_used, 10'000'000'000'000);  // all of it, and not a femtojoule more
   }
 }
 

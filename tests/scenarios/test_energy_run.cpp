@@ -36,11 +36,16 @@ TEST(EnergyRun, OffloadingAFramePaysThePapersPrice) {
   const json& task = offload["tasks"][0];
   const auto invocations = task["invocations"].get<int>();
   ASSERT_GT(invocations, 0);
-  // One 128x128 8-bit frame at 1 nJ/bit with x10 overhead: exactly 1.31072 mJ per invocation.
-  for (const auto& c : offload["energy"]["components"])
-    if (c["component"] == "tx") {
-      EXPECT_DOUBLE_EQ(c["joules"].get<double>(), invocations * 1.31072e-3);
-    }
+  // One 128x128 8-bit frame at 1 nJ/bit with x10 overhead: exactly 1.31072 mJ per invocation,
+  // but the last uplink emptied the 10 mJ battery and got only what was left.
+  std::int64_t tx_fj = 0, rx_fj = 0;
+  for (const auto& c : offload["energy"]["components"]) {
+    if (c["component"] == "tx") tx_fj = c["femtojoules"].get<std::int64_t>();
+    if (c["component"] == "rx") rx_fj = c["femtojoules"].get<std::int64_t>();
+  }
+  EXPECT_GT(tx_fj, (invocations - 1) * 1'310'720'000'000);
+  EXPECT_LT(tx_fj, invocations * 1'310'720'000'000);
+  EXPECT_EQ(tx_fj + rx_fj, 10'000'000'000'000);
   // The 131,072-bit frame x10 takes 1.31072 s on a 1 Mbit/s link; with the remote compute
   // (782,368 MACs at 1e11 MAC/s) and 80 bits down, the latency is just above it.
   EXPECT_NEAR(task["latency_s"]["mean"].get<double>(), 1.31072 + 782368 / 1e11 + 80 / 1e6, 2e-9);
@@ -70,8 +75,13 @@ TEST(EnergyRun, CategoryTotalsAreTheSumsOfTheirComponents) {
     const double total = robot["energy"]["total_j"].get<double>();
     EXPECT_NEAR(sum, total, 1e-15 * (1 + total));
     EXPECT_NEAR(by_category, total, 1e-15 * (1 + total));
-    // The battery lost exactly what the ledger booked.
+    // The battery lost exactly what the ledger booked; the one that emptied (from an uplink
+    // charge) gave exactly its capacity.
     EXPECT_NEAR(robot["battery"]["capacity_j"].get<double>() - robot["battery"]["remaining_j"].get<double>(), total, 1e-15);
+    if (!robot["battery"]["depleted_at_s"].is_null()) {
+      EXPECT_EQ(robot["energy"]["total_fj"].get<std::int64_t>(), 10'000'000'000'000) << robot["name"];
+      EXPECT_EQ(robot["battery"]["remaining_j"].get<double>(), 0.0) << robot["name"];
+    }
   }
 }
 
@@ -84,8 +94,10 @@ TEST(EnergyRun, AConstantIdleDrawEmptiesTheBatteryAtTheAnalyticTime) {
   const json report = run_example("offload_vs_onboard.json", o);
   const json& robot = robot_named(report, "onboard");
   EXPECT_DOUBLE_EQ(robot["battery"]["depleted_at_s"].get<double>(), 0.333333334);
-  // What the draw booked up to that nanosecond: 3 mW x 333,333,334 ns.
-  EXPECT_NEAR(robot["energy"]["by_category"]["idle"].get<double>(), 0.003 * 0.333333334, 1e-17);
+  // 3 mW x 333,333,334 ns would be 2 fJ more than the battery held: the draw got what was left.
+  EXPECT_EQ(robot["energy"]["total_fj"].get<std::int64_t>(), 1'000'000'000'000);
+  EXPECT_EQ(robot["energy"]["by_category"]["idle"].get<double>(), 0.001);
+  EXPECT_EQ(robot["battery"]["remaining_j"].get<double>(), 0.0);
 }
 
 TEST(EnergyRun, InvalidPricesCapacitiesAndRatesAreRefusedWithTheirPath) {
@@ -93,7 +105,11 @@ TEST(EnergyRun, InvalidPricesCapacitiesAndRatesAreRefusedWithTheirPath) {
   const std::pair<const char*, const char*> cases[] = {
       {"/robots/0/prices/mac_fp32_pj=-1", "/robots/0/prices/mac_fp32_pj: expected a number >= 0, got -1"},
       {"/robots/0/prices/networking_overhead=0.5", "/robots/0/prices/networking_overhead: expected a number in [1, 1000000], got 0.5"},
-      {"/robots/0/battery/capacity_j=0", "/robots/0/battery/capacity_j: expected a number in (0, 9000], got 0"},
+      {"/robots/0/battery/capacity_j=0", "/robots/0/battery/capacity_j: expected a number in [1e-15, 9000], got 0"},
+      // One rule for the capacity, in the reader and in energy/: no second message for a value
+      // the reader let through.
+      {"/robots/0/battery/capacity_j=1e-16", "/robots/0/battery/capacity_j: expected a number in [1e-15, 9000], got 1e-16"},
+      {"/robots/0/battery/capacity_j=9000.5", "/robots/0/battery/capacity_j: expected a number in [1e-15, 9000], got 9000.5"},
       {"/robots/1/radio={\"bitrate_bps\": 0}", "/robots/1/radio/bitrate_bps: expected a number in [1, 1e+12], got 0"},
       {"/robots/0/processor={\"macs_per_second\": -5}", "/robots/0/processor/macs_per_second: expected a number in (0, 1e+18], got -5"},
       {"/robots/0/tasks/0/placement=\"remote\"", "/robots/0/tasks/0/placement: expected one of \"onboard\", \"offload\", \"adaptive\", got \"remote\""},

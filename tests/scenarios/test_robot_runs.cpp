@@ -59,12 +59,14 @@ TEST(RobotRuns, AQuadrotorHoversUnderPid) {
 }
 
 TEST(RobotRuns, RadioLossIsReproducibleBySeed) {
-  // Enough retries that every message gets through: the lost transmissions only cost more.
-  const std::vector<std::string> lossy = {"/robots/1/radio/loss_probability=0.3", "/robots/1/radio/max_retries=100"};
+  // Enough retries that every message gets through: the lost transmissions only cost more. A
+  // battery big enough never to empty, so every invocation pays its whole uplink.
+  const std::string big_battery = "/robots/1/battery/capacity_j=1";
+  const std::vector<std::string> lossy = {"/robots/1/radio/loss_probability=0.3", "/robots/1/radio/max_retries=100", big_battery};
   const json a = run_example("offload_vs_onboard.json", lossy, 1);
   const json b = run_example("offload_vs_onboard.json", lossy, 1);
   const json c = run_example("offload_vs_onboard.json", lossy, 2);
-  const json lossless = run_example("offload_vs_onboard.json", {}, 1);
+  const json lossless = run_example("offload_vs_onboard.json", {big_battery}, 1);
   EXPECT_EQ(a["trace_hash"], b["trace_hash"]);
   const double radio_a = component_joules(a["robots"][1], "radio");
   EXPECT_EQ(radio_a, component_joules(b["robots"][1], "radio"));
