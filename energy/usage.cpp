@@ -130,6 +130,17 @@ std::int64_t ComputeWork::total_macs() const {
   return total;
 }
 
+ComputeWork& ComputeWork::operator+=(const ComputeWork& other) {
+  ComputeWork sum;
+  if (__builtin_add_overflow(macs_fp32, other.macs_fp32, &sum.macs_fp32) ||
+      __builtin_add_overflow(macs_int8, other.macs_int8, &sum.macs_int8) ||
+      __builtin_add_overflow(macs_ternary, other.macs_ternary, &sum.macs_ternary) ||
+      __builtin_add_overflow(elementwise_ops, other.elementwise_ops, &sum.elementwise_ops) ||
+      __builtin_add_overflow(comparisons, other.comparisons, &sum.comparisons))
+    throw std::overflow_error("compute work overflows int64");
+  return *this = sum;
+}
+
 std::vector<Usage> compute_usages(const std::string& component, const ComputeWork& work) {
   std::vector<Usage> usages;
   if (work.macs_fp32 != 0) usages.push_back(compute_usage(component, Precision::fp32, work.macs_fp32));

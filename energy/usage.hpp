@@ -77,6 +77,8 @@ struct ComputeWork {
   std::int64_t comparisons = 0;
 
   std::int64_t total_macs() const;
+  // Adds `other` count by count; std::overflow_error (and no change) on overflow.
+  ComputeWork& operator+=(const ComputeWork& other);
 };
 
 // One usage per non-zero count of `work`, in the order fp32, int8, ternary, element-wise,

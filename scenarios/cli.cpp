@@ -103,15 +103,17 @@ void print_summary(const RunResult& result) {
     const auto& p = robot["final"]["position_m"];
     std::printf("robot %-8s %-6s final position (%.4f, %.4f, %.4f) m\n", robot["name"].get<std::string>().c_str(),
                 robot["kind"].get<std::string>().c_str(), p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    const auto count = [](const auto& object, const char* key) { return static_cast<long long>(object[key].template get<std::int64_t>()); };
     for (const auto& n : robot["navigation"])
       if (n.contains("errors"))
-        std::printf("  where it went: %s (%s) over %.2f m, %lld frames: mean error %.3f m, ATE %.3f m\n",
+        std::printf("  where it went: %s (%s) over %.2f m, %lld frames (%lld poses delivered, %lld lost): mean error %.3f m, ATE %.3f m\n",
                     n["task"].get<std::string>().c_str(), n["detector"].get<std::string>().c_str(), n["path_length_m"].get<double>(),
-                    static_cast<long long>(n["frames"].get<std::int64_t>()), n["errors"]["mean_euclidean_m"].get<double>(),
+                    count(n, "frames"), count(n, "poses_delivered"), count(n, "poses_lost"), n["errors"]["mean_euclidean_m"].get<double>(),
                     n["ate"]["rmse_m"].get<double>());
     for (const auto& c : robot["classification"])
-      std::printf("  what it saw:   %s: %.1f %% correct on %lld frames with a card\n", c["task"].get<std::string>().c_str(),
-                  100.0 * c["accuracy"].get<double>(), static_cast<long long>(c["frames_classified"].get<std::int64_t>()));
+      std::printf("  what it saw:   %s: %.1f %% correct on %lld answers delivered (%lld frames with a card, %lld lost)\n",
+                  c["task"].get<std::string>().c_str(), 100.0 * c["accuracy"].get<double>(), count(c, "frames_classified"),
+                  count(c, "frames_with_card"), count(c, "frames_lost"));
     const auto& e = robot["energy"];
     std::printf("  what it cost:  %.6g J (compute %.3g, sensing %.3g, radio %.3g, actuation %.3g, idle %.3g)\n", e["total_j"].get<double>(),
                 e["by_category"]["compute"].get<double>(), e["by_category"]["sensing"].get<double>(),
@@ -125,10 +127,11 @@ void print_summary(const RunResult& result) {
         std::printf("  battery:       empty at %.6f s\n", b["depleted_at_s"].get<double>());
     }
     for (const auto& t : robot["tasks"]) {
-      std::printf("  task %-10s %-8s %lld runs: paid %.4g J; on board %.4g J, offloaded %.4g J; mean latency %.4g s",
-                  t["name"].get<std::string>().c_str(), t["placement"].get<std::string>().c_str(),
-                  static_cast<long long>(t["invocations"].get<std::int64_t>()), t["energy_j"]["actual"].get<double>(),
-                  t["energy_j"]["onboard"].get<double>(), t["energy_j"]["offload"].get<double>(), t["latency_s"]["mean"].get<double>());
+      std::printf("  task %-10s %-8s %lld runs (%lld delivered, %lld lost): paid %.4g J; all on board %.4g J, "
+                  "all offloaded %.4g J; delivered in %.4g s mean, %.4g s max",
+                  t["name"].get<std::string>().c_str(), t["placement"].get<std::string>().c_str(), count(t, "invocations"),
+                  count(t, "delivered"), count(t, "lost"), t["energy_j"]["actual"].get<double>(), t["energy_j"]["onboard"].get<double>(),
+                  t["energy_j"]["offload"].get<double>(), t["latency_s"]["mean"].get<double>(), t["latency_s"]["max"].get<double>());
       if (shared_channel) std::printf(" (queued %.4g s)", t["queue_wait_s"]["mean"].get<double>());
       std::printf("\n");
     }

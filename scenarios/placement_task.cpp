@@ -23,12 +23,20 @@ energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy:
   // Drop finished events from the in-flight list so it stays as short as the work in flight.
   pending_.erase(std::remove_if(pending_.begin(), pending_.end(), [&](const sim::EventId& id) { return !scheduler.is_pending(id); }),
                  pending_.end());
+  energy::TaskTally* tally = &tally_;
+  energy::EnergyAccount* account = robot.account;
+  const energy::CostModel* prices = robot.prices;
+  // Every charge for the task goes through here, so the tally's `paid` is what the ledger booked.
+  const auto pay = [tally, account, prices](sim::Time at, const auto& usage) { energy::record_paid(*tally, account->charge(at, usage, *prices)); };
   if (placement == energy::Placement::onboard) {
-    if (!estimates.onboard.usages.empty()) robot.account->charge(now, estimates.onboard.usages, *robot.prices);
+    if (!estimates.onboard.usages.empty()) pay(now, estimates.onboard.usages);
     after_charge();
     if (robot.account->depleted()) return placement;  // the charge emptied the battery: no result
     const sim::Time latency = estimates.onboard.latency;
-    pending_.push_back(scheduler.schedule_at(now + latency, [on_result, latency] { on_result(energy::Placement::onboard, latency, true); }));
+    pending_.push_back(scheduler.schedule_at(now + latency, [tally, on_result, latency] {
+      energy::record_result(*tally, true, latency);
+      on_result(energy::Placement::onboard, latency, true);
+    }));
   } else {
     // What really goes on the air: the frames of every attempt, retransmissions included.
     const robots::Transmission up = robots::transmit(*robot.radio, work.input_bits, *robot.radio_loss);
@@ -47,16 +55,17 @@ energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy:
     const sim::Time down_retry =
         retry_time(down, energy::frame_bits(work.output_bits, *robot.link), robot.base_station->prices.networking_overhead);
     const sim::Time latency = estimates.offload.latency + up_retry + down_retry;
-    robot.account->charge(now, uplink, *robot.prices);
+    pay(now, uplink);
     after_charge();
     if (robot.account->depleted()) return placement;
     const bool delivered = up.delivered && down.delivered;
-    energy::EnergyAccount* account = robot.account;
-    const energy::CostModel* prices = robot.prices;
     const auto deliver = [=, &scheduler](sim::Time total_latency) {
       return [=, &scheduler] {
-        if (downlink.count > 0) account->charge(scheduler.now(), downlink, *prices);
+        if (downlink.count > 0) pay(scheduler.now(), downlink);
         after_charge();
+        // Receiving it emptied the battery: the robot stopped before its software had the result.
+        if (account->depleted()) return;
+        energy::record_result(*tally, delivered, total_latency);
         on_result(energy::Placement::offload, total_latency, delivered);
       };
     };
@@ -67,7 +76,7 @@ energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy:
     // Shared channel: each direction holds it for its air time, retransmissions included.
     const sim::Time up_air = energy::duration_for(estimates.offload.uplink_bits_on_air, robot.link->bitrate_bps) + up_retry;
     const sim::Time up_wait = robot.channel->request(now, up_air).wait;
-    energy::record_uplink_wait(tally_, latency, up_wait);
+    energy::record_uplink_wait(tally_, up_wait);
     const bool downlink_on_air = up.delivered && estimates.offload.downlink_bits_on_air > 0;
     if (!downlink_on_air) {
       pending_.push_back(scheduler.schedule_at(now + latency + up_wait, deliver(latency + up_wait)));
@@ -79,7 +88,7 @@ energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy:
     robots::SharedChannel* channel = robot.channel;
     pending_.push_back(scheduler.schedule_at(ready, [=, this, &scheduler] {
       const sim::Time down_wait = channel->request(scheduler.now(), down_air).wait;
-      energy::record_downlink_wait(tally_, latency, up_wait, down_wait);
+      energy::record_downlink_wait(*tally, up_wait, down_wait);
       const sim::Time wait = up_wait + down_wait;
       pending_.push_back(scheduler.schedule_at(now + latency + wait, deliver(latency + wait)));
     }));

@@ -37,7 +37,10 @@ struct RobotResources {
 
 class PlacementTask {
  public:
-  // `delivered` is false when a transfer exhausted its retries: the result never arrives.
+  // `delivered` is false when a transfer exhausted its retries: the result never arrives, and
+  // the callback says so at the time it would have. A result cut off by the battery emptying
+  // (or still in flight at the end) never calls back. The tally counts both kinds, and books
+  // as paid exactly what the account booked for the task.
   using ResultCallback = std::function<void(energy::Placement placement, sim::Time latency, bool delivered)>;
 
   PlacementTask(std::string component, energy::PlacementPolicy policy, energy::AdaptiveRule rule);

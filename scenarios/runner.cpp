@@ -1,5 +1,6 @@
 #include "scenarios/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,7 +67,12 @@ struct VoRun {
   const TaskConfig* config = nullptr;
   std::size_t task = 0;  // index of its PlacementTask in RobotRun::tasks
   navigate::VoState state;
-  navigate::Trajectory estimate, truth;  // camera-to-world in the first frame's optical frame
+  // Camera-to-world in the first frame's optical frame, one per frame. `estimate` is the pose the
+  // robot had received for each frame: the frame's own once its result is delivered, else the
+  // last delivered one before it (the start pose before any); see set_delivered_pose.
+  navigate::Trajectory estimate, truth;
+  std::vector<bool> pose_delivered;
+  std::int64_t poses_lost = 0;
   std::vector<sim::Time> times;
   Eigen::Isometry3d first_world_from_optical = Eigen::Isometry3d::Identity();
   std::int64_t pose_updates = 0, tracked = 0, detected = 0, redetections = 0;
@@ -83,8 +89,10 @@ struct ClassifyRun {
   std::size_t task = 0;  // index of its PlacementTask in RobotRun::tasks
   std::shared_ptr<classify::Classifier> classifier;  // shared with every task naming the same weights
   std::vector<std::vector<std::int64_t>> confusion;  // [true label][predicted label]
-  std::int64_t frames_with_card = 0, correct = 0;
-  energy::ComputeWork last_work;
+  // Frames with a card big enough (each one an inference), and what became of their answers:
+  // scored when delivered, counted as lost when a transfer ran out of retries.
+  std::int64_t frames_with_card = 0, classified = 0, correct = 0, lost = 0;
+  energy::ComputeWork work;  // summed over the inferences, as counted for the ledger
 };
 
 // One robot's run state: its model in the world, devices, energy account and tasks.
@@ -261,6 +269,15 @@ energy::ComputeWork vo_compute_work(const navigate::VoStepWork& w) {
   return c;
 }
 
+// Frame `frame`'s pose has arrived: it is the estimate for that frame and for the frames after
+// it up to the next one whose pose had already arrived (results can overtake each other when
+// one needed retransmissions).
+void set_delivered_pose(VoRun& vo, std::size_t frame, const navigate::Pose& pose) {
+  vo.pose_delivered[frame] = true;
+  vo.estimate[frame] = pose;
+  for (std::size_t k = frame + 1; k < vo.estimate.size() && !vo.pose_delivered[k]; ++k) vo.estimate[k] = pose;
+}
+
 void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const Eigen::Isometry3d& world_from_camera) {
   const Eigen::Isometry3d world_from_optical = world_from_camera * Eigen::Isometry3d(render::body_from_optical());
   if (vo.truth.empty()) vo.first_world_from_optical = world_from_optical;
@@ -285,7 +302,9 @@ void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const E
   const cv::Mat image(robot.frame.height, robot.frame.width, CV_8UC1, robot.frame.pixels.data());
   const navigate::VoStepResult step = navigate::vo_step(vo.state, image.clone(), scale, vo.config->visual_odometry->params);
   check_vo_pose(step.pose, robot.config->name, vo.config->name, run.scheduler.now());
-  vo.estimate.push_back(step.pose);
+  const std::size_t frame = vo.estimate.size();
+  vo.estimate.push_back(frame == 0 ? navigate::Pose::Identity() : vo.estimate.back());  // until its result arrives
+  vo.pose_delivered.push_back(false);
   vo.truth.push_back(truth);
   vo.times.push_back(run.scheduler.now());
   vo.pose_updates += step.pose_updated;
@@ -300,12 +319,16 @@ void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const E
   work.input_bits = static_cast<std::int64_t>(robot.frame.pixels.size()) * 8;  // the frame goes up
   work.output_bits = 12 * 32;                                                    // a 3x4 float pose comes back
   const std::string source = robot.config->name + "/" + vo.config->name;
-  const Eigen::Vector3d p = step.pose.translation();
+  const navigate::Pose pose = step.pose;
+  VoRun* task = &vo;
   robot.tasks[vo.task].invoke(
       run.scheduler, work, robot.resources(run.config->base_station), [&run, &robot] { reschedule_depletion(run, robot); },
-      [&run, source, p](energy::Placement where, sim::Time latency, bool delivered) {
+      [&run, source, pose, task, frame](energy::Placement where, sim::Time latency, bool delivered) {
+        const Eigen::Vector3d p = pose.translation();
         run.trace.record(run.scheduler.now(), source, delivered ? "pose" : "lost",
                          {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), p.x(), p.y(), p.z()});
+        if (delivered) set_delivered_pose(*task, frame, pose);
+        else ++task->poses_lost;
       });
 }
 
@@ -321,8 +344,17 @@ energy::ComputeWork classifier_work(const classify::FrameClassification& c) {
   return w;
 }
 
+// A classification in the robot's hands, scored against the label pass.
+void score_answer(ClassifyRun& task, std::int64_t label, int truth) {
+  ++task.classified;
+  const auto classes = static_cast<std::int64_t>(task.confusion.size());
+  if (truth >= 0 && truth < classes && label >= 0 && label < classes)
+    ++task.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(label)];
+  task.correct += label == truth;
+}
+
 // When a card fills enough of the view, classify the crop around it; the label pass says which
-// card it is, so the answer is scored against the truth.
+// card it is, so the answer is scored against the truth when it is delivered.
 void run_classify_step(RunState& run, RobotRun& robot, ClassifyRun& task) {
   const auto seen = render::object_coverage(robot.labels);
   const render::ObjectCoverage* card = nullptr;
@@ -347,24 +379,23 @@ void run_classify_step(RunState& run, RobotRun& robot, ClassifyRun& task) {
   check_classifier_output(answer, robot.config->name, task.config->name, run.scheduler.now());
   const int truth = static_cast<int>(card->class_id) - 1;
   ++task.frames_with_card;
-  if (truth >= 0 && truth < static_cast<int>(task.confusion.size()) && answer.label >= 0 &&
-      answer.label < static_cast<std::int64_t>(task.confusion.size()))
-    ++task.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(answer.label)];
-  task.correct += answer.label == truth;
 
   energy::TaskWork work;
   work.compute = classifier_work(answer);
-  task.last_work = work.compute;
+  task.work += work.compute;
   work.input_bits = static_cast<std::int64_t>(crop.width) * crop.height * 8;  // the crop goes up
   work.output_bits = 8;                                                        // a label comes back
   const std::string source = robot.config->name + "/" + task.config->name;
-  const double predicted = static_cast<double>(answer.label);
+  const std::int64_t label = answer.label;
+  ClassifyRun* scored = &task;
   robot.tasks[task.task].invoke(
       run.scheduler, work, robot.resources(run.config->base_station), [&run, &robot] { reschedule_depletion(run, robot); },
-      [&run, source, predicted, truth](energy::Placement where, sim::Time latency, bool delivered) {
+      [&run, source, label, truth, scored](energy::Placement where, sim::Time latency, bool delivered) {
         run.trace.record(run.scheduler.now(), source, delivered ? "class" : "lost",
-                         {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), predicted,
+                         {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), static_cast<double>(label),
                           static_cast<double>(truth)});
+        if (delivered) score_answer(*scored, label, truth);
+        else ++scored->lost;
       });
 }
 
@@ -473,7 +504,10 @@ json tasks_json(const RobotRun& robot) {
                      {"placement", energy::policy_name(t.policy())},
                      {"invocations", tally.invocations},
                      {"offloaded", tally.offloaded},
-                     {"energy_j", {{"actual", joules(tally.actual)}, {"onboard", joules(tally.onboard)}, {"offload", joules(tally.offload)}}},
+                     {"delivered", tally.delivered},
+                     {"lost", tally.lost},
+                     {"energy_j", {{"actual", joules(tally.paid)}, {"onboard", joules(tally.onboard)}, {"offload", joules(tally.offload)}}},
+                     {"actual_fj", tally.paid},
                      {"base_station_energy_j", joules(tally.base_station)},
                      {"latency_s", {{"mean", energy::mean_latency_s(tally)}, {"max", sim::to_seconds(tally.latency_max)}}},
                      {"queue_wait_s", {{"mean", energy::mean_queue_wait_s(tally)}, {"max", sim::to_seconds(tally.queue_wait_max)}}}});
@@ -522,6 +556,8 @@ json navigation_json(const RobotRun& robot) {
                 {"detector", navigate::to_string(vo.config->visual_odometry->params.detector.kind)},
                 {"scale_source", vo.config->visual_odometry->scale_source == ScaleSource::imu ? "imu" : "truth"},
                 {"frames", frames},
+                {"poses_delivered", std::count(vo.pose_delivered.begin(), vo.pose_delivered.end(), true)},
+                {"poses_lost", vo.poses_lost},
                 {"pose_updates", vo.pose_updates},
                 {"redetections", vo.redetections},
                 {"mean_tracked", frames ? static_cast<double>(vo.tracked) / static_cast<double>(frames) : 0.0},
@@ -561,15 +597,20 @@ json navigation_json(const RobotRun& robot) {
 json classification_json(const RobotRun& robot) {
   json out = json::array();
   for (const ClassifyRun& c : robot.classifiers) {
-    const double accuracy = c.frames_with_card ? static_cast<double>(c.correct) / static_cast<double>(c.frames_with_card) : 0.0;
+    const double accuracy = c.classified ? static_cast<double>(c.correct) / static_cast<double>(c.classified) : 0.0;
+    const auto per_inference = [&c](std::int64_t v) {
+      return c.frames_with_card ? static_cast<double>(v) / static_cast<double>(c.frames_with_card) : 0.0;
+    };
     out.push_back({{"task", c.config->name},
                    {"weights", c.config->classify->weights_path},
-                   {"frames_classified", c.frames_with_card},
+                   {"frames_with_card", c.frames_with_card},
+                   {"frames_classified", c.classified},
+                   {"frames_lost", c.lost},
                    {"correct", c.correct},
                    {"accuracy", accuracy},
                    {"confusion", c.confusion},
-                   {"macs_per_inference", c.last_work.total_macs()},
-                   {"elementwise_ops_per_inference", c.last_work.elementwise_ops}});
+                   {"macs_per_inference", per_inference(c.work.total_macs())},
+                   {"elementwise_ops_per_inference", per_inference(c.work.elementwise_ops)}});
   }
   return out;
 }

@@ -200,13 +200,14 @@ std::string tasks_section(const json& robot) {
     bars.values.push_back({number_of(energy, "actual"), number_of(energy, "onboard"), number_of(energy, "offload")});
     const json* latency = field(t, "latency_s");
     rows.push_back({row_cell(text_of(t, "name")), row_cell(text_of(t, "placement")), row_cell(text_of(t, "invocations")),
-                    row_cell(text_of(t, "offloaded")), row_cell(text_of(energy, "actual")), row_cell(text_of(energy, "onboard")),
+                    row_cell(text_of(t, "offloaded")), row_cell(text_of(t, "delivered")), row_cell(text_of(t, "lost")),
+                    row_cell(text_of(energy, "actual")), row_cell(text_of(energy, "onboard")),
                     row_cell(text_of(energy, "offload")), row_cell(text_of(t, "base_station_energy_j")),
                     latency ? row_cell(text_of(*latency, "mean") + " / " + text_of(*latency, "max")) : "–"});
   }
   return "<h3>Tasks: on board vs offload</h3>\n<figure>" + svg::grouped_bars(bars) + "</figure>\n" +
-         html::table({"task", "placement", "invocations", "offloaded", "actual J", "all on board J", "all offloaded J",
-                      "base station J", "latency mean / max (s)"},
+         html::table({"task", "placement", "invocations", "offloaded", "results delivered", "results lost", "paid J",
+                      "all on board J", "all offloaded J", "base station J", "delivered latency mean / max (s)"},
                      rows);
 }
 

@@ -16,7 +16,7 @@ PlacementEstimates estimates(Femtojoules onboard, sim::Time onboard_latency, Fem
   return e;
 }
 
-TEST(TaskTally, KeepsActualAndBothCounterfactuals) {
+TEST(TaskTally, KeepsWhatWasPaidAndBothEstimates) {
   TaskTally tally;
   EXPECT_EQ(mean_latency_s(tally), 0.0);
   record_invocation(tally, Placement::onboard, estimates(10, 100, 1'000, 5'000, 7));
@@ -24,46 +24,58 @@ TEST(TaskTally, KeepsActualAndBothCounterfactuals) {
   record_invocation(tally, Placement::onboard, estimates(30, 200, 3'000, 1'000, 11));
   EXPECT_EQ(tally.invocations, 3);
   EXPECT_EQ(tally.offloaded, 1);
-  EXPECT_EQ(tally.actual, 10 + 2'000 + 30);
+  EXPECT_EQ(tally.paid, 0);  // only what the account booked counts, not the estimates
   EXPECT_EQ(tally.onboard, 60);
   EXPECT_EQ(tally.offload, 6'000);
   EXPECT_EQ(tally.base_station, 9);  // only the offloaded invocation
-  EXPECT_EQ(tally.latency_total, 100 + 9'000 + 200);
-  EXPECT_EQ(tally.latency_max, 9'000);
-  EXPECT_DOUBLE_EQ(mean_latency_s(tally), 9'300e-9 / 3.0);
+  // The offload's uplink needed retransmissions: 2,600 fJ booked, not the 2,000 estimated.
+  record_paid(tally, 10);
+  record_paid(tally, 2'600);
+  record_paid(tally, 30);
+  EXPECT_EQ(tally.paid, 2'640);
 }
 
-TEST(TaskTally, QueueWaitsJoinTheLatencyOfTheirInvocation) {
+TEST(TaskTally, LatencyIsOverDeliveredResultsAndLostOnesAreCounted) {
+  TaskTally tally;
+  for (int i = 0; i < 4; ++i) record_invocation(tally, Placement::offload, estimates(0, 0, 1, 5'000, 0));
+  record_result(tally, true, 5'000);
+  record_result(tally, false, 7'000);  // lost: its latency is no result's
+  record_result(tally, true, 9'000);   // retransmissions made it late
+  EXPECT_EQ(tally.delivered, 2);
+  EXPECT_EQ(tally.lost, 1);           // the fourth is still in flight
+  EXPECT_EQ(tally.latency_total, 14'000);
+  EXPECT_EQ(tally.latency_max, 9'000);
+  EXPECT_DOUBLE_EQ(mean_latency_s(tally), 7'000e-9);
+}
+
+TEST(TaskTally, QueueWaitsAreKeptPerInvocation) {
   TaskTally tally;
   EXPECT_EQ(mean_queue_wait_s(tally), 0.0);
   record_invocation(tally, Placement::offload, estimates(0, 0, 1, 5'000, 0));
   record_invocation(tally, Placement::offload, estimates(0, 0, 1, 5'000, 0));
-  record_uplink_wait(tally, 5'000, 0);
-  record_uplink_wait(tally, 5'000, 2'000);  // the second one queued behind someone
+  record_uplink_wait(tally, 0);
+  record_uplink_wait(tally, 2'000);  // the second one queued behind someone
   EXPECT_EQ(tally.queued, 2);
   EXPECT_EQ(tally.queue_wait_max, 2'000);
-  record_downlink_wait(tally, 5'000, 0, 500);
-  record_downlink_wait(tally, 5'000, 2'000, 1'000);  // its reply waited too: 3,000 in all
+  record_downlink_wait(tally, 0, 500);
+  record_downlink_wait(tally, 2'000, 1'000);  // its reply waited too: 3,000 in all
   EXPECT_EQ(tally.queued, 2);
   EXPECT_EQ(tally.queue_wait_total, 3'500);
   EXPECT_EQ(tally.queue_wait_max, 3'000);
-  EXPECT_EQ(tally.latency_total, 13'500);
-  EXPECT_EQ(tally.latency_max, 8'000);
   EXPECT_DOUBLE_EQ(mean_queue_wait_s(tally), 1'750e-9);
-  EXPECT_DOUBLE_EQ(mean_latency_s(tally), 6'750e-9);
   tally.queue_wait_total = std::numeric_limits<sim::Time>::max();
   const TaskTally before = tally;
-  EXPECT_THROW(record_downlink_wait(tally, 5'000, 0, 1), std::overflow_error);
+  EXPECT_THROW(record_downlink_wait(tally, 0, 1), std::overflow_error);
   EXPECT_EQ(tally.queued, before.queued);
-  EXPECT_EQ(tally.latency_total, before.latency_total);
+  EXPECT_EQ(tally.queue_wait_max, before.queue_wait_max);
 }
 
 TEST(TaskTally, OverflowLeavesTheTallyUnchanged) {
   TaskTally tally;
-  tally.actual = std::numeric_limits<Femtojoules>::max();
+  tally.onboard = std::numeric_limits<Femtojoules>::max();
   EXPECT_THROW(record_invocation(tally, Placement::onboard, estimates(1, 1, 1, 1, 1)), std::overflow_error);
   EXPECT_EQ(tally.invocations, 0);
-  EXPECT_EQ(tally.onboard, 0);
+  EXPECT_EQ(tally.offload, 0);
 }
 
 }  // namespace

@@ -64,13 +64,19 @@ TEST_F(ClassifyRun, AnswersAreScoredAgainstTheLabelPassAndPaidFor) {
     }
   EXPECT_EQ(total, frames);
   EXPECT_EQ(diagonal, c["correct"].get<std::int64_t>());
+  // Every frame with a card is an inference, paid for when it starts; its answer is scored when
+  // it arrives, so the last one may still be on its way at the end.
+  const auto inferences = c["frames_with_card"].get<std::int64_t>();
+  EXPECT_GE(inferences, frames);
+  EXPECT_LE(inferences, frames + 1);
+  EXPECT_EQ(robot["tasks"][0]["invocations"], inferences);
+  EXPECT_EQ(robot["tasks"][0]["delivered"], frames);
   // MicroBotNet x0.32 on a 1x32x32 input: 745,504 true MACs per inference (mite models).
   EXPECT_EQ(c["macs_per_inference"], 745504);
   for (const auto& e : robot["energy"]["components"])
     if (e["component"] == "classifier" && e["unit"] == "mac_fp32") {
-      EXPECT_EQ(e["count"].get<std::int64_t>(), frames * 745504);
+      EXPECT_EQ(e["count"].get<std::int64_t>(), inferences * 745504);
     }
-  EXPECT_EQ(robot["tasks"][0]["invocations"], frames);
 }
 
 TEST_F(ClassifyRun, OffloadingChangesWhoPaysNotTheAnswers) {

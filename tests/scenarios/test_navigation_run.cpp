@@ -72,9 +72,34 @@ TEST(NavigationRun, OffloadingSendsEveryFrame) {
       EXPECT_NEAR(c["joules"].get<double>(), task["invocations"].get<double>() * 1.31072e-3, 1e-12);
     }
   EXPECT_GT(task["latency_s"]["mean"].get<double>(), 1.31072);
-  // The estimate is the same whoever computes it.
-  const auto [onboard, unused] = run_vo();
-  EXPECT_EQ(report["robots"][0]["navigation"][0]["errors"], onboard["robots"][0]["navigation"][0]["errors"]);
+  // The poses are the same whoever computes them, but the robot has them later: the frames of
+  // the last 1.3 s are still in flight at the end, so their estimate is the last pose delivered.
+  const auto [onboard, onboard_dir] = run_vo();
+  const json& offloaded_nav = robot["navigation"][0];
+  const json& onboard_nav = onboard["robots"][0]["navigation"][0];
+  const auto delivered = offloaded_nav["poses_delivered"].get<std::int64_t>();
+  const auto frames = offloaded_nav["frames"].get<std::int64_t>();
+  EXPECT_EQ(offloaded_nav["poses_lost"], 0);
+  EXPECT_EQ(task["delivered"], delivered);
+  EXPECT_LT(delivered, onboard_nav["poses_delivered"].get<std::int64_t>());
+  EXPECT_NEAR(static_cast<double>(frames - delivered), 1.31072 * 30, 1.5);  // 30 frames a second
+  // frame, time_s, truth x y z, then the estimate's x y z.
+  const auto estimate_of = [](const std::string& line) {
+    std::size_t at = 0;
+    for (int comma = 0; comma < 5; ++comma) at = line.find(',', at) + 1;
+    return line.substr(at);
+  };
+  std::ifstream offloaded_csv(dir + "/" + offloaded_nav["trajectory_csv"].get<std::string>());
+  std::ifstream onboard_csv(onboard_dir + "/" + onboard_nav["trajectory_csv"].get<std::string>());
+  std::string a, b, last_delivered;
+  for (std::int64_t frame = -1; std::getline(offloaded_csv, a) && std::getline(onboard_csv, b); ++frame) {
+    if (frame < delivered) {
+      EXPECT_EQ(a, b) << "frame " << frame;  // the header, and every frame whose pose arrived
+      last_delivered = estimate_of(a);
+    } else {
+      EXPECT_EQ(estimate_of(a), last_delivered) << "frame " << frame;
+    }
+  }
 }
 
 // The translation scale from the robot's own IMU, dead-reckoned from its state at the first

@@ -169,9 +169,11 @@ TEST(SharedChannelRun, InTheSwarmOffloadingIsSlowerThanAlone) {
   // Alone, nothing queues: exactly the private link.
   EXPECT_EQ(by_itself["queue_wait_s"]["max"].get<double>(), 0.0);
   EXPECT_EQ(by_itself["latency_s"], task_of(one_private, 0, "classifier")["latency_s"]);
-  // In the swarm, the latency is the private link's plus the wait, invocation by invocation.
+  // In the swarm the queue holds the results back: fewer reach the robot before the end, and
+  // each of those came later than any on a private link.
   const json& in_swarm_private = task_of(ten_private, 0, "classifier");
   ASSERT_EQ(in_swarm_private["invocations"], in_swarm["invocations"]);
-  EXPECT_NEAR(in_swarm["latency_s"]["mean"].get<double>(),
-              in_swarm_private["latency_s"]["mean"].get<double>() + in_swarm["queue_wait_s"]["mean"].get<double>(), 1e-12);
+  EXPECT_EQ(in_swarm_private["delivered"], in_swarm_private["invocations"]);
+  EXPECT_LT(in_swarm["delivered"].get<int>(), in_swarm_private["delivered"].get<int>());
+  EXPECT_GT(in_swarm["latency_s"]["mean"].get<double>(), in_swarm_private["latency_s"]["max"].get<double>());
 }
