@@ -26,9 +26,11 @@ target_link_libraries(mite_render
 add_library(mite_image_codecs_module MODULE image_codecs_module.cpp)
 target_link_libraries(mite_image_codecs_module PRIVATE opencv_imgcodecs opencv_core)
 set_target_properties(mite_image_codecs_module PROPERTIES CXX_VISIBILITY_PRESET hidden)
-add_library(mite_image_codecs STATIC image_codecs.cpp)
+# The PNG header check (image_header.hpp) goes with the codecs: every reader of image files
+# (render, navigate's KITTI frames) links this library, and it needs only sim.
+add_library(mite_image_codecs STATIC image_codecs.cpp image_header.cpp)
 target_include_directories(mite_image_codecs PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mite_image_codecs PUBLIC opencv_core PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(mite_image_codecs PUBLIC opencv_core mite_sim PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(mite_image_codecs PRIVATE MITE_IMAGE_CODECS_MODULE="$<TARGET_FILE:mite_image_codecs_module>")
 add_dependencies(mite_image_codecs mite_image_codecs_module)
 

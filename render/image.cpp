@@ -4,9 +4,12 @@
 
 #include <opencv2/imgcodecs.hpp>  // the cv::IMREAD_* flags only
 #include <opencv2/imgproc.hpp>
-#include <fstream>
 #include <stdexcept>
 #include <string>
+
+#include "render/image_header.hpp"
+#include "sim/bounded_file.hpp"
+#include "sim/printable.hpp"
 
 namespace mite::render {
 
@@ -23,7 +26,7 @@ void hash_u32(std::uint64_t& h, std::uint32_t value) {
 
 void check_channels(int channels, const std::filesystem::path& file) {
   if (channels != 1 && channels != 3)
-    throw std::runtime_error("image file '" + file.string() + "': channels must be 1 or 3, got " +
+    throw std::invalid_argument("image file '" + sim::printable(file.string()) + "': channels must be 1 or 3, got " +
                              std::to_string(channels));
 }
 }  // namespace
@@ -70,28 +73,29 @@ void write_png(const std::filesystem::path& file, const Image& image) {
 
 Image read_image(const std::filesystem::path& file, int channels) {
   check_channels(channels, file);
-  // Read the bytes ourselves so a missing file is reported once, by us, and so the size is
-  // bounded before anything is allocated for it.
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("image file '" + file.string() + "': cannot be opened (missing or unreadable)");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  constexpr std::streamoff kMaxBytes = 256ll << 20;
-  if (size < 0 || size > kMaxBytes)
-    throw std::runtime_error("image file '" + file.string() + "': larger than 256 MiB or unreadable");
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  in.seekg(0, std::ios::beg);
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
-    throw std::runtime_error("image file '" + file.string() + "': cannot be read");
+  std::vector<std::uint8_t> bytes;
+  try {  // bounded while reading, whatever the file is (a FIFO, /dev/zero)
+    bytes = sim::read_bytes_bounded(file, ImageLimits{}.max_file_bytes);
+  } catch (const sim::BadInputFile& e) {
+    throw sim::BadInputFile(std::string("image file ") + e.what());
+  }
+  return decode_image(bytes, file.string(), channels);
+}
+
+Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& source, int channels) {
+  check_channels(channels, source);
+  // The header first: size, depth and channels are bounded before anything is decoded.
+  const ImageHeader header = check_image_header(bytes, source);
+  const std::string file = sim::printable(source);
   cv::Mat decoded;
   try {
-    if (!bytes.empty())
-      decoded = imdecode_bytes(bytes, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error("image file '" + file.string() + "': cannot be decoded: " + e.what());
+    decoded = imdecode_bytes(bytes, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    throw sim::BadInputFile("image file '" + file + "': the PNG cannot be decoded");
   }
-  if (decoded.empty())
-    throw std::runtime_error("image file '" + file.string() + "': not an image OpenCV can decode");
+  if (decoded.empty()) throw sim::BadInputFile("image file '" + file + "': the PNG cannot be decoded");
+  if (decoded.cols != header.width || decoded.rows != header.height)
+    throw sim::BadInputFile("image file '" + file + "': decoded to a size its header does not give");
   if (channels == 3) cv::cvtColor(decoded, decoded, cv::COLOR_BGR2RGB);
   Image image{decoded.cols, decoded.rows, channels, {}};
   image.pixels.resize(static_cast<std::size_t>(decoded.cols) * decoded.rows * channels);

@@ -2,6 +2,7 @@
 // 8-bit images as plain data, their 64-bit hash for the trace, and PNG input/output.
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace mite::render {
@@ -31,8 +32,12 @@ std::uint64_t frame_hash(const Image& image);
 // Writes a grey or RGB PNG; throws std::runtime_error naming the file if it cannot be written.
 void write_png(const std::filesystem::path& file, const Image& image);
 
-// Reads a PNG (or any format OpenCV decodes) as 8-bit grey (channels = 1) or RGB (channels = 3).
-// Throws std::runtime_error naming the file if it is missing or cannot be decoded.
+// Reads a PNG as 8-bit grey (channels = 1) or RGB (channels = 3): the file is read bounded
+// (ImageLimits::max_file_bytes) and its header checked (render/image_header.hpp) before it is
+// decoded. Throws sim::BadInputFile naming the file if it is missing, not a PNG, over the
+// limits or cannot be decoded.
 Image read_image(const std::filesystem::path& file, int channels = 1);
+// The same from bytes already read; `source` names them in messages.
+Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& source, int channels = 1);
 
 }  // namespace mite::render

@@ -1,5 +1,6 @@
 add_library(mite_scenarios
   json_reader.cpp
+  input_files.cpp
   load.cpp
   read_energy.cpp
   read_robots.cpp

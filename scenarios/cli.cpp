@@ -22,6 +22,9 @@
 #include "scenarios/progress.hpp"
 #include "scenarios/training_view.hpp"
 #include "scenarios/runner.hpp"
+#include "sim/bounded_file.hpp"
+#include "sim/numeric_divergence.hpp"
+#include "sim/printable.hpp"
 #include "scenarios/stage_profile.hpp"
 #include "scenarios/sweep/commands.hpp"
 #include "scenarios/sweep/report_html.hpp"
@@ -64,7 +67,7 @@ ScenarioConfig load(const ScenarioArgs& args) {
 void print_problems(const InputError& e) {
   const auto& problems = e.problems();
   std::fprintf(stderr, "mite: invalid input (%zu problem%s):\n", problems.size(), problems.size() == 1 ? "" : "s");
-  for (const auto& p : problems) std::fprintf(stderr, "  %s\n", p.c_str());
+  for (const auto& p : problems) std::fprintf(stderr, "  %s\n", sim::printable(p, sim::LineBreaks::keep).c_str());
 }
 
 // A run writes only into its own output directory: an empty or missing one, or one that holds
@@ -94,8 +97,8 @@ void print_summary(const RunResult& result) {
   const auto& r = result.report;
   std::printf("scenario   %s (sha256 %s...)\n", r["scenario"]["name"].get<std::string>().c_str(),
               r["scenario"]["sha256"].get<std::string>().substr(0, 12).c_str());
-  std::printf("simulated  %.3f s in %.3f s wall (%.0fx real time), %llu events\n", r["sim_time_s"].get<double>(),
-              r["wall_time_s"].get<double>(), r["realtime_factor"].get<double>(),
+  std::printf("simulated  %.3f s in %.3f s wall (%s real time), %llu events\n", r["sim_time_s"].get<double>(),
+              r["wall_time_s"].get<double>(), realtime_factor_text(r["realtime_factor"].get<double>()).c_str(),
               static_cast<unsigned long long>(r["events"].get<std::uint64_t>()));
   std::printf("trace hash %s\n", r["trace_hash"].get<std::string>().c_str());
   const bool shared_channel = r["base_station"].contains("channel") && !r["base_station"]["channel"].is_null();
@@ -243,7 +246,7 @@ int run_cli(int argc, char** argv) {
       return kExitOk;
     }
     if (*train) {
-      if (!std::filesystem::is_regular_file(train_config)) throw InputError({train_config + ": no such file"});
+      // A missing file, a directory, /dev/zero: refused by the bounded reader, by name.
       if (is_slipd_train_config(train_config)) return run_slipd_train_command(train_config, std::cerr);
       classify::TrainJob job;
       try {
@@ -274,7 +277,6 @@ int run_cli(int argc, char** argv) {
       return kExitOk;
     }
     if (*eval) {
-      if (!std::filesystem::is_regular_file(eval_weights)) throw InputError({eval_weights + ": no such file"});
       classify::DatasetChoice dataset;
       dataset.name = eval_dataset;
       dataset.directory = eval_directory;
@@ -338,14 +340,20 @@ int run_cli(int argc, char** argv) {
   } catch (const InputError& e) {
     print_problems(e);
     return kExitBadInput;
+  } catch (const sim::BadInputFile& e) {  // a weights, dataset or other input file refused outside a scenario
+    print_problems(InputError({e.what()}));
+    return kExitBadInput;
   } catch (const SimulationFailure& e) {
-    std::fprintf(stderr, "mite: simulation failed: %s\n", e.what());
+    std::fprintf(stderr, "mite: simulation failed: %s\n", sim::printable(e.what(), sim::LineBreaks::keep).c_str());
+    return kExitSimulationFailure;
+  } catch (const sim::NumericDivergence& e) {  // outside a run: NaN weights in `mite eval`, a diverged `mite train`
+    std::fprintf(stderr, "mite: numeric failure: %s\n", sim::printable(e.what(), sim::LineBreaks::keep).c_str());
     return kExitSimulationFailure;
   } catch (const Interrupted& e) {
     std::fprintf(stderr, "mite: %s\n", e.what());
     return kExitInterrupted;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mite: error: %s\n", e.what());
+    std::fprintf(stderr, "mite: error: %s\n", sim::printable(e.what(), sim::LineBreaks::keep).c_str());
     return kExitError;
   }
   return kExitError;

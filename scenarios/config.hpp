@@ -129,6 +129,14 @@ struct OutputsConfig {
   bool kitti = false;  // every camera's frames and true poses in KITTI odometry layout (kitti_export.hpp)
 };
 
+// A file the scenario names and mite read (scenarios/input_files.hpp): the JSON pointer of the
+// naming key, the resolved absolute path, the sha256 of the bytes read.
+struct InputFileRecord {
+  std::string key;
+  std::string path;
+  std::string sha256;
+};
+
 struct ScenarioConfig {
   std::string name;
   std::uint64_t seed = 0;
@@ -149,6 +157,7 @@ struct ScenarioConfig {
   nlohmann::json document;  // the effective scenario (after --set and --seed), canonical key order
   std::string sha256;       // of document.dump(): the fingerprint reports carry
   std::string source;       // the file it came from
+  std::vector<InputFileRecord> input_files;  // every file it names, as read (report.json /scenario/inputs)
 };
 
 }  // namespace mite::scenarios

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/printable.hpp"
+
 namespace mite::scenarios {
 namespace {
 
@@ -44,6 +46,10 @@ std::string pattern_of(const std::string& path) {
 
 }  // namespace
 
+void Problems::add(const std::string& path, const std::string& message) {
+  messages.push_back(sim::printable(path) + ": " + sim::printable(message, sim::LineBreaks::keep));
+}
+
 bool Range::contains(double v) const {
   if (!std::isfinite(v)) return false;
   if (lo_open ? !(v > lo) : !(v >= lo)) return false;
@@ -64,7 +70,7 @@ std::string Range::describe(bool integer) const {
 void add_field_problems(Problems& problems, const std::string& path, std::size_t problems_before,
                         const std::vector<std::string>& messages) {
   if (problems.messages.size() != problems_before) return;
-  for (const auto& m : messages) problems.messages.push_back(path + "/" + m);
+  for (const auto& m : messages) problems.messages.push_back(sim::printable(path) + "/" + sim::printable(m, sim::LineBreaks::keep));
 }
 
 std::string json_pointer_escape(const std::string& key) {

@@ -23,7 +23,9 @@ struct Problems {
   // When set, every key pattern read is recorded here (array indices as `*`), so a test can
   // check that docs/SCENARIOS.md documents each one.
   std::set<std::string>* key_patterns = nullptr;
-  void add(const std::string& path, const std::string& message) { messages.push_back(path + ": " + message); }
+  // The problem formatter: the path (JSON keys are user text) and the message are made printable
+  // (sim/printable.hpp), so a key or name cannot inject control bytes into the terminal.
+  void add(const std::string& path, const std::string& message);
   bool empty() const { return messages.empty(); }
 };
 

@@ -2,16 +2,18 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "scenarios/input_files.hpp"
 #include "scenarios/json_reader.hpp"
 #include "scenarios/output_files.hpp"
 #include "scenarios/read_cards.hpp"
 #include "scenarios/read_energy.hpp"
 #include "scenarios/read_render.hpp"
 #include "scenarios/read_robots.hpp"
+#include "sim/bounded_file.hpp"
+#include "sim/printable.hpp"
 #include "sim/sha256.hpp"
+#include "sim/strict_json.hpp"
 
 namespace mite::scenarios {
 namespace {
@@ -84,25 +86,32 @@ std::optional<std::size_t> too_deep_at(const std::string& text) {
   return std::nullopt;
 }
 
-Json parse_json(const std::string& text, const std::string& source) {
+}  // namespace
+
+Json parse_input_json(const std::string& text, const std::string& source) {
   if (auto at = too_deep_at(text)) {
     const auto [line, column] = line_column(text, *at);
     throw InputError({source + ":" + std::to_string(line) + ":" + std::to_string(column) +
                       ": JSON nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"});
   }
   try {
-    return Json::parse(text);
+    return sim::parse_json_strict<Json>(text, kMaxNestingDepth);
+  } catch (const sim::StrictJsonError& e) {  // a duplicate key or an underflow: named by its path
+    throw InputError({sim::printable(e.what())});
   } catch (const Json::parse_error& e) {
     const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     const auto [line, column] = line_column(text, offset);
     std::string what = e.what();
     // nlohmann's message repeats its own position; keep the part after "parse error".
     if (auto p = what.find(": syntax error"); p != std::string::npos) what = what.substr(p + 2);
-    throw InputError({source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": malformed JSON: " + what});
+    throw InputError({sim::printable(source) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": malformed JSON: " +
+                      sim::printable(what)});
   } catch (const Json::exception& e) {  // e.g. a number too large for a double: no position is known
-    throw InputError({source + ": malformed JSON: " + std::string(e.what())});
+    throw InputError({sim::printable(source) + ": malformed JSON: " + sim::printable(e.what())});
   }
 }
+
+namespace {
 
 // Applies one --set. Missing objects on the way are created (a key the file leaves out still
 // has its default, and may be set); array indices must exist.
@@ -188,7 +197,7 @@ sim::Time read_duration(ObjectReader& o, const std::string& key, double fallback
   return sim::from_seconds(seconds);
 }
 
-ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Problems& problems) {
+ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& problems) {
   ScenarioConfig c;
   ObjectReader root(&doc, "", problems);
   c.name = root.string("name", "scenario");
@@ -209,7 +218,7 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
   ObjectReader ground = world.object("ground");
   c.physics.ground = ground.boolean("enabled", true);
   c.physics.ground_surface = read_surface(ground.object("surface"), sim::Surface{});
-  c.ground_appearance = read_appearance(ground.object("appearance"), AppearanceConfig{}, base_dir, problems);
+  c.ground_appearance = read_appearance(ground.object("appearance"), AppearanceConfig{}, files, problems);
   c.ground_extent_m = ground.number("extent_m", c.ground_extent_m, Range::left_open(0.0, 1e5));
   ground.finish();
   ArrayReader obstacles = world.array("obstacles", kMaxObstacles);
@@ -223,11 +232,11 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
     AppearanceConfig obstacle_look;
     obstacle_look.texture = "random_tiles";
     obstacle_look.texture_period_m = 0.05;
-    c.obstacle_appearance.push_back(read_appearance(o.object("appearance"), obstacle_look, base_dir, problems));
+    c.obstacle_appearance.push_back(read_appearance(o.object("appearance"), obstacle_look, files, problems));
     o.finish();
     c.obstacles.push_back(spec);
   }
-  c.cards = read_cards(world.array("cards", 100000), base_dir, problems);
+  c.cards = read_cards(world.array("cards", 100000), files, problems);
   world.finish();
 
   ArrayReader robots = root.array("robots", kMaxRobots);
@@ -277,7 +286,7 @@ ScenarioConfig build_config(const Json& doc, const std::string& base_dir, Proble
                                     robot.radio.payload_bits_per_packet, robot.radio.latency};
     robot.imu = read_imu(r.object("imu"), robot.kind == "walker" || robot.kind == "quadrotor", problems);
     robot.camera = read_camera(r.object("camera"), devices.camera, problems);
-    robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, base_dir, classifiers, problems);
+    robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, files, classifiers, problems);
     for (std::size_t t = 0; t < robot.tasks.size(); ++t)
       if (robot.tasks[t].visual_odometry && robot.tasks[t].visual_odometry->scale_source == ScaleSource::imu && !robot.imu)
         problems.add(r.path() + "/tasks/" + std::to_string(t) + "/scale_source",
@@ -325,11 +334,12 @@ Override parse_override(const std::string& argument) {
   try {
     // The parser itself refuses JSON strings that are not UTF-8. Deep nesting is refused as it
     // is met, like in a file: copying such a value into the scenario recurses once per level.
-    o.value = Json::parse(text, [&](int depth, Json::parse_event_t, Json&) {
-      if (depth > kMaxNestingDepth)
-        throw InputError({"--set " + o.pointer + ": the value is nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"});
-      return true;
-    });
+    o.value = sim::parse_json_strict<Json>(text, kMaxNestingDepth);
+  } catch (const sim::StrictJsonError& e) {
+    const std::string where = e.kind() == sim::StrictJsonError::Kind::too_deep ? " is "
+                              : e.pointer().empty()                             ? ": "
+                                                                                : "'s " + sim::printable(e.pointer()) + ": ";
+    throw InputError({"--set " + sim::printable(o.pointer) + ": the value" + where + sim::printable(e.problem())});
   } catch (const Json::exception&) {
     if (!is_valid_utf8(text)) throw InputError({"--set " + o.pointer + ": the value is not valid UTF-8"});
     o.value = text;
@@ -338,7 +348,7 @@ Override parse_override(const std::string& argument) {
 }
 
 ScenarioConfig load_scenario_text(const std::string& text, const std::string& source, const LoadOptions& options) {
-  Json doc = parse_json(text, source);
+  Json doc = parse_input_json(text, source);
   if (!doc.is_object()) throw InputError({source + ": expected a JSON object at the top level, got " + describe_value(doc)});
   std::vector<std::string> override_problems;
   for (const auto& o : options.overrides) apply_override(doc, o, override_problems);
@@ -348,29 +358,25 @@ ScenarioConfig load_scenario_text(const std::string& text, const std::string& so
   Problems problems;
   problems.key_patterns = options.key_patterns;
   const std::string base_dir = std::filesystem::path(source).parent_path().string();
-  ScenarioConfig config = build_config(doc, base_dir.empty() ? "." : base_dir, problems);
+  InputFiles files(base_dir.empty() ? "." : base_dir);
+  ScenarioConfig config = build_config(doc, files, problems);
   if (!problems.empty()) throw InputError(problems.messages);
   config.document = doc;
   config.sha256 = sim::sha256_hex(doc.dump());
   config.source = source;
+  config.input_files = files.records();
   return config;
 }
 
 std::string read_input_file(const std::string& path, const std::string& what) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw InputError({path + ": no such file"});
-  if (fs::is_directory(status)) throw InputError({path + ": is a directory, expected a " + what + " JSON file"});
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > kMaxScenarioBytes)
-    throw InputError({path + ": file of " + std::to_string(size) + " bytes exceeds the limit of " + std::to_string(kMaxScenarioBytes)});
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path + ": cannot be read"});
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  if (text.empty()) throw InputError({path + ": empty file, expected a " + what + " JSON object"});
+  std::string text;
+  try {
+    text = sim::read_file_bounded(path, kMaxScenarioBytes);
+  } catch (const sim::BadInputFile& e) {
+    throw InputError({e.what()});
+  }
+  if (text.empty())
+    throw InputError({sim::printable(path) + ": empty file, expected a " + (what.empty() ? "" : what + " ") + "JSON object"});
   return text;
 }
 

@@ -41,6 +41,11 @@ struct LoadOptions {
 // kMaxScenarioBytes, unreadable or empty.
 std::string read_input_file(const std::string& path, const std::string& what);
 
+// Parses a hand-written JSON input (scenario, training config, study): nesting bounded, a key
+// twice in one object and a number that underflows to 0 refused by JSON pointer, malformed
+// text by line and column of `source`. Throws InputError.
+nlohmann::json parse_input_json(const std::string& text, const std::string& source);
+
 // Reads and validates `path`. Throws InputError.
 ScenarioConfig load_scenario_file(const std::string& path, const LoadOptions& options = {});
 // Same, from text; `source` names it in messages.

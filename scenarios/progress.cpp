@@ -17,11 +17,17 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
+std::string realtime_factor_text(double factor) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, factor >= 10.0 ? "%.0fx" : factor >= 1.0 || factor == 0.0 ? "%.1fx" : "%.2gx", factor);
+  return buf;
+}
+
 std::string simulation_progress_text(double sim_now_s, double sim_end_s, double wall_elapsed_s) {
   const double rate = wall_elapsed_s > 0 ? sim_now_s / wall_elapsed_s : 0.0;
   const double eta = rate > 0 ? (sim_end_s - sim_now_s) / rate : NAN;
   char buf[160];
-  std::snprintf(buf, sizeof buf, "sim %.1f/%.1f s, %.1fx real time, ETA %s", sim_now_s, sim_end_s, rate,
+  std::snprintf(buf, sizeof buf, "sim %.1f/%.1f s, %s real time, ETA %s", sim_now_s, sim_end_s, realtime_factor_text(rate).c_str(),
                 sim_now_s > 0 ? format_duration(eta).c_str() : "?");
   return buf;
 }

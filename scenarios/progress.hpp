@@ -51,5 +51,8 @@ std::string format_duration(double seconds);
 
 // A simulation's progress: "sim 12.0/60.0 s, 23.5x real time, ETA 2 s".
 std::string simulation_progress_text(double sim_now_s, double sim_end_s, double wall_elapsed_s);
+// A simulated-over-wall time ratio: "25x", "2.5x", "0.42x" (a run slower than real time shows
+// its factor, not "0x").
+std::string realtime_factor_text(double factor);
 
 }  // namespace mite::scenarios

@@ -8,17 +8,14 @@
 
 #include "autonomy/classify/datasets.hpp"
 #include "autonomy/classify/train_job.hpp"
+#include "autonomy/nn/safetensors.hpp"
 #include "render/image.hpp"
+#include "render/image_header.hpp"
 
 namespace mite::scenarios {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-std::string resolve(const std::string& base_dir, const std::string& file) {
-  const std::filesystem::path p(file);
-  return (p.is_absolute() ? p : std::filesystem::path(base_dir) / p).string();
-}
 
 // The first images of a dataset's test split, read once per process and extended when a card
 // asks for an image beyond them; only the prefix a scenario uses is read (load_idx_prefix).
@@ -61,7 +58,7 @@ render::Image dataset_image(const classify::ImageDataset& d, std::int64_t index)
 
 }  // namespace
 
-std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_dir, Problems& problems) {
+std::vector<CardConfig> read_cards(ArrayReader cards, InputFiles& files, Problems& problems) {
   std::vector<CardConfig> out;
   for (std::size_t i = 0; i < cards.size(); ++i) {
     ObjectReader o = cards.object(i);
@@ -84,7 +81,8 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
       problems.add(image.path(), "expected either {\"index\"} (a dataset test image) or {\"file\"} (a PNG)");
     } else if (from_file) {
       try {
-        c.image = std::make_shared<const render::Image>(render::read_image(resolve(base_dir, file), 1));
+        const auto bytes = files.read(image.path() + "/file", file, render::ImageLimits{}.max_file_bytes);
+        c.image = std::make_shared<const render::Image>(render::decode_image(bytes, files.resolve(file), 1));
       } catch (const std::exception& e) {
         problems.add(image.path() + "/file", e.what());
       }
@@ -111,19 +109,24 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
   return out;
 }
 
-ClassifyConfig read_classify(ObjectReader& t, const std::string& base_dir, LoadedClassifiers& loaded,
+ClassifyConfig read_classify(ObjectReader& t, InputFiles& files, LoadedClassifiers& loaded,
                              Problems& problems) {
   ClassifyConfig c;
-  c.weights_path = resolve(base_dir, t.string("weights", ""));
+  const std::string key = t.path() + "/weights";
+  const std::string named = t.string("weights", "");
+  c.weights_path = files.resolve(named);
   if (!t.has("weights")) {
     problems.add(t.path() + "/weights", "missing: the classify task needs trained weights (weights.safetensors from mite train)");
   } else if (const auto refused = loaded.refused.find(c.weights_path); refused != loaded.refused.end()) {
     problems.add(t.path() + "/weights", refused->second);
   } else if (const auto known = loaded.by_path.find(c.weights_path); known != loaded.by_path.end()) {
     c.classifier = known->second;
+    files.record_again(key, named);
   } else {
     try {  // refused now, not in the middle of the run
-      c.classifier = std::make_shared<classify::Classifier>(classify::load_classifier(c.weights_path));
+      const auto bytes = files.read(key, named, [](const std::string& path) { return nn::read_safetensors_bytes(path); });
+      c.classifier = std::make_shared<classify::Classifier>(
+          classify::load_classifier(nn::parse_safetensors(bytes, c.weights_path), c.weights_path));
       loaded.by_path.emplace(c.weights_path, c.classifier);
     } catch (const std::exception& e) {
       loaded.refused.emplace(c.weights_path, e.what());

@@ -5,11 +5,12 @@
 #include <string>
 
 #include "scenarios/config.hpp"
+#include "scenarios/input_files.hpp"
 #include "scenarios/json_reader.hpp"
 
 namespace mite::scenarios {
 
-std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_dir, Problems& problems);
+std::vector<CardConfig> read_cards(ArrayReader cards, InputFiles& files, Problems& problems);
 
 // The classifier weights one scenario has read, by file: each file is loaded (or refused) once,
 // however many robots' tasks name it.
@@ -17,7 +18,7 @@ struct LoadedClassifiers {
   std::map<std::string, std::shared_ptr<classify::Classifier>> by_path;
   std::map<std::string, std::string> refused;  // path -> why
 };
-ClassifyConfig read_classify(ObjectReader& task, const std::string& base_dir, LoadedClassifiers& loaded,
+ClassifyConfig read_classify(ObjectReader& task, InputFiles& files, LoadedClassifiers& loaded,
                              Problems& problems);
 
 }  // namespace mite::scenarios

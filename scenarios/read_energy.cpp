@@ -64,7 +64,7 @@ energy::ProcessorParams read_processor(ObjectReader o, const energy::ProcessorPa
   return p;
 }
 
-std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, const std::string& base_dir,
+std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, InputFiles& files,
                                    LoadedClassifiers& loaded, Problems& problems) {
   std::vector<TaskConfig> out;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
@@ -76,9 +76,9 @@ std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<Camera
     if (c.kind != "workload" && !camera)
       problems.add(t.path() + "/kind", c.kind + " needs a camera on the robot (/robots/N/camera)");
     if (c.kind == "visual_odometry") {
-      c.visual_odometry = read_visual_odometry(t, camera, base_dir, problems);
+      c.visual_odometry = read_visual_odometry(t, camera, files, problems);
     } else if (c.kind == "classify") {
-      c.classify = read_classify(t, base_dir, loaded, problems);
+      c.classify = read_classify(t, files, loaded, problems);
     } else {
       c.period = sim::from_seconds(t.required_number("period_s", Range::left_open(1e-6, 1e6)));
       c.phase = sim::from_seconds(t.number("phase_s", 0.0, Range::closed(0.0, 1e6)));
@@ -106,7 +106,7 @@ std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<Camera
   return out;
 }
 
-VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<CameraSetup>& camera, const std::string& base_dir,
+VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<CameraSetup>& camera, InputFiles& files,
                                           Problems& problems) {
   const std::size_t before = problems.messages.size();
   VisualOdometryConfig vo;
@@ -133,10 +133,10 @@ VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<C
     if (mask.empty()) {
       problems.add(t.path() + "/slipd_mask", "missing: the slipd detector needs a mask file (mite train writes one)");
     } else {
-      const std::filesystem::path path = std::filesystem::path(mask).is_absolute() ? std::filesystem::path(mask)
-                                                                                    : std::filesystem::path(base_dir) / mask;
       try {
-        p.detector.slipd_mask = navigate::load_slipd_mask(path);
+        const auto bytes = files.read(t.path() + "/slipd_mask", mask, navigate::kMaxSlipdMaskBytes);
+        p.detector.slipd_mask =
+            navigate::parse_slipd_mask(std::string(bytes.begin(), bytes.end()), files.resolve(mask));
       } catch (const std::exception& e) {
         problems.add(t.path() + "/slipd_mask", e.what());
       }

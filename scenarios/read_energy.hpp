@@ -20,15 +20,15 @@ std::optional<energy::BatteryParams> read_battery(ObjectReader battery, Problems
 // A robot's processor when the scenario gives none (an assumption, see docs/SCENARIOS.md).
 energy::ProcessorParams default_robot_processor();
 energy::ProcessorParams read_processor(ObjectReader processor, const energy::ProcessorParams& fallback, Problems& problems);
-// `camera` is the robot's camera, if any (frame-driven tasks need one); `base_dir` resolves
+// `camera` is the robot's camera, if any (frame-driven tasks need one); `files` resolves
 // relative file names (SLIPD masks).
 // `loaded`: the classifier weights the scenario has read so far (read_cards.hpp).
-std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, const std::string& base_dir,
+std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, InputFiles& files,
                                    LoadedClassifiers& loaded, Problems& problems);
 // `shared_channel` receives /base_station/channel/shared.
 energy::BaseStation read_base_station(ObjectReader base, bool& shared_channel, Problems& problems);
 // The keys of a `visual_odometry` task (in the task object `task`).
 VisualOdometryConfig read_visual_odometry(ObjectReader& task, const std::optional<CameraSetup>& camera,
-                                          const std::string& base_dir, Problems& problems);
+                                          InputFiles& files, Problems& problems);
 
 }  // namespace mite::scenarios

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "render/image.hpp"
+#include "render/image_header.hpp"
 
 #include "scenarios/read_robots.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 }
 
-AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallback, const std::string& base_dir,
+AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallback, InputFiles& files,
                                  Problems& problems) {
   AppearanceConfig a;
   a.texture = o.choice("texture", fallback.texture, {"value_noise", "random_tiles", "checker", "stripes", "none", "file"});
@@ -22,10 +23,10 @@ AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallbac
     if (file.empty()) {
       problems.add(o.path() + "/texture_file", "missing: texture \"file\" needs a texture_file (a PNG)");
     } else {
-      const std::filesystem::path path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
-                                                                                    : std::filesystem::path(base_dir) / file;
-      try {
-        a.image = std::make_shared<const render::Image>(render::read_image(path, 1));
+      const std::string key = o.path() + "/texture_file";
+      try {  // the header is checked before anything is decoded (render/image_header.hpp)
+        const auto bytes = files.read(key, file, render::ImageLimits{}.max_file_bytes);
+        a.image = std::make_shared<const render::Image>(render::decode_image(bytes, files.resolve(file), 1));
       } catch (const std::exception& e) {
         problems.add(o.path() + "/texture_file", e.what());
       }

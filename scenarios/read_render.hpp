@@ -2,12 +2,13 @@
 // Scenario keys of what cameras see and how: surface appearances and robot cameras.
 #include "robots/devices.hpp"
 #include "scenarios/config.hpp"
+#include "scenarios/input_files.hpp"
 #include "scenarios/json_reader.hpp"
 
 namespace mite::scenarios {
 
-// `base_dir` resolves a relative texture_file (the scenario file's folder).
-AppearanceConfig read_appearance(ObjectReader appearance, const AppearanceConfig& fallback, const std::string& base_dir,
+// `files` resolves a texture_file (against the scenario file's folder) and records it.
+AppearanceConfig read_appearance(ObjectReader appearance, const AppearanceConfig& fallback, InputFiles& files,
                                  Problems& problems);
 // `mount_fallback` is the robot kind's default camera position (robots/devices.hpp).
 std::optional<CameraSetup> read_camera(ObjectReader camera, const robots::CameraMount& mount_fallback, Problems& problems);

@@ -800,11 +800,14 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
     renderer = {{"vendor", driver.vendor}, {"renderer", driver.renderer}, {"version", driver.version}, {"environment", driver.environment}};
   }
   const double sim_s = sim::to_seconds(end);
+  // Every file the scenario named and the loader read: its key, resolved path and sha256.
+  json inputs = json::array();
+  for (const InputFileRecord& f : config.input_files) inputs.push_back({{"key", f.key}, {"path", f.path}, {"sha256", f.sha256}});
   result.report = {
       {"schema", "mite.report/1"},
       {"mite_version", build_info::version},
       {"build", {{"type", build_info::build_type}, {"compiler", build_info::compiler}}},
-      {"scenario", {{"name", config.name}, {"sha256", config.sha256}, {"source", config.source}}},
+      {"scenario", {{"name", config.name}, {"sha256", config.sha256}, {"source", config.source}, {"inputs", inputs}}},
       {"seed", config.seed},
       {"sim_time_s", sim_s},
       {"wall_time_s", wall_s},

@@ -5,6 +5,8 @@ add_library(mite_sim
   event_queue.cpp
   trace.cpp
   sha256.cpp
+  bounded_file.cpp
+  printable.cpp
   world.cpp
 )
 target_include_directories(mite_sim PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)

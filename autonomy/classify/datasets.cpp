@@ -6,76 +6,69 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <stdexcept>
+
+#include "sim/bounded_file.hpp"
+#include "sim/printable.hpp"
 
 namespace mite::classify {
 namespace {
 
+// Bad input (exit 2), naming the file (escaped) and the byte offset.
 [[noreturn]] void fail(const std::string& source, std::uint64_t offset, const std::string& problem) {
-  throw std::runtime_error(source + ": byte " + std::to_string(offset) + ": " + problem);
+  throw sim::BadInputFile(sim::printable(source) + ": byte " + std::to_string(offset) + ": " + problem);
 }
 
 bool ends_with(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-std::vector<std::uint8_t> read_gzip(const std::string& path, const ReadLimits& limits) {
-  gzFile gz = gzopen(path.c_str(), "rb");
-  if (!gz) throw std::runtime_error(path + ": cannot open");
+// Inflates a gzip file (its members one after another) read whole and bounded, to at most
+// `limit` bytes: beyond that a whole read fails, a prefix read (`prefix`) stops.
+std::vector<std::uint8_t> inflate_gzip_file(const std::string& path, std::uint64_t limit, bool prefix) {
+  const std::vector<std::uint8_t> compressed = sim::read_bytes_bounded(path, ReadLimits{}.max_bytes);
   std::vector<std::uint8_t> out;
+  z_stream z{};
+  if (inflateInit2(&z, 15 + 16) != Z_OK) throw std::runtime_error(path + ": zlib cannot start inflating");
+  z.next_in = const_cast<Bytef*>(compressed.data());
+  z.avail_in = static_cast<uInt>(std::min<std::size_t>(compressed.size(), 1u << 30));
   std::vector<std::uint8_t> chunk(1 << 16);
+  int status = Z_OK;
   while (true) {
-    const int n = gzread(gz, chunk.data(), static_cast<unsigned>(chunk.size()));
-    if (n < 0) {
-      int code = 0;
-      const std::string message = gzerror(gz, &code);
-      gzclose(gz);
-      fail(path, out.size(), "corrupt gzip stream (" + message + ")");
+    z.next_out = chunk.data();
+    z.avail_out = static_cast<uInt>(chunk.size());
+    status = inflate(&z, Z_NO_FLUSH);
+    const std::size_t n = chunk.size() - z.avail_out;
+    if (status != Z_OK && status != Z_STREAM_END && !(status == Z_BUF_ERROR && n > 0)) break;
+    if (out.size() + n > limit) {
+      if (prefix) {
+        out.insert(out.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(limit - out.size()));
+        status = Z_STREAM_END;
+        break;
+      }
+      inflateEnd(&z);
+      fail(path, out.size(), "decompressed data exceeds the limit of " + std::to_string(limit) + " bytes");
     }
-    if (n == 0) break;
-    if (out.size() + static_cast<std::size_t>(n) > limits.max_bytes) {
-      gzclose(gz);
-      fail(path, out.size(), "decompressed data exceeds the limit of " + std::to_string(limits.max_bytes) + " bytes");
+    out.insert(out.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(n));
+    if (status == Z_STREAM_END) {
+      if (z.avail_in == 0) break;
+      inflateReset(&z);  // another gzip member follows
     }
-    out.insert(out.end(), chunk.begin(), chunk.begin() + n);
   }
-  int code = 0;
-  const std::string message = gzerror(gz, &code);
-  gzclose(gz);
-  // A stream cut short reads as a clean end of data unless the error state is checked.
-  if (code != Z_OK && code != Z_STREAM_END) fail(path, out.size(), "truncated gzip stream (" + message + ")");
-  return out;
+  const std::string message = z.msg ? z.msg : "unexpected end of data";
+  inflateEnd(&z);
+  if (status == Z_STREAM_END) return out;
+  // A stream cut short ends with Z_BUF_ERROR: no input left before the end of the stream.
+  if (status == Z_BUF_ERROR || (status == Z_OK && z.avail_in == 0))
+    fail(path, out.size(), "truncated gzip stream (" + message + ")");
+  fail(path, out.size(), "corrupt gzip stream (" + message + ")");
 }
 
 // At most `limit` bytes from the start of a file, inflated if it ends in ".gz".
 std::vector<std::uint8_t> read_prefix(const std::string& path, std::uint64_t limit) {
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(limit));
-  std::uint64_t got = 0;
-  if (ends_with(path, ".gz")) {
-    gzFile gz = gzopen(path.c_str(), "rb");
-    if (!gz) throw std::runtime_error(path + ": cannot open");
-    while (got < limit) {
-      const auto want = static_cast<unsigned>(std::min<std::uint64_t>(limit - got, 1u << 20));
-      const int n = gzread(gz, out.data() + got, want);
-      if (n < 0) {
-        int code = 0;
-        const std::string message = gzerror(gz, &code);
-        gzclose(gz);
-        fail(path, got, "corrupt gzip stream (" + message + ")");
-      }
-      if (n == 0) break;
-      got += static_cast<std::uint64_t>(n);
-    }
-    gzclose(gz);
-  } else {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error(path + ": cannot open");
-    in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(limit));
-    got = static_cast<std::uint64_t>(in.gcount());
-  }
-  out.resize(static_cast<std::size_t>(got));
-  return out;
+  if (ends_with(path, ".gz")) return inflate_gzip_file(path, limit, true);
+  return sim::read_prefix_bounded(path, limit);
 }
 
 std::uint32_t big_endian_u32(const std::uint8_t* p) {
@@ -85,7 +78,7 @@ std::uint32_t big_endian_u32(const std::uint8_t* p) {
 }  // namespace
 
 std::vector<std::uint8_t> read_file_bytes(const std::string& path, const ReadLimits& limits) {
-  if (ends_with(path, ".gz")) return read_gzip(path, limits);
+  if (ends_with(path, ".gz")) return inflate_gzip_file(path, limits.max_bytes, false);
   return nn::read_binary_file(path, limits.max_bytes);
 }
 
@@ -163,11 +156,11 @@ IdxArray read_idx_prefix(const std::string& path, std::int64_t records) {
 // Images and labels read from an IDX pair (whole or a prefix), checked against each other.
 ImageDataset assemble_idx(IdxArray images, IdxArray labels, const std::string& images_path, const std::string& labels_path,
                           std::int64_t classes) {
-  if (images.dims.size() != 3) throw std::runtime_error(images_path + ": expected [n, height, width] images");
-  if (labels.dims.size() != 1) throw std::runtime_error(labels_path + ": expected [n] labels");
+  if (images.dims.size() != 3) fail(images_path, 3, "expected [n, height, width] images");
+  if (labels.dims.size() != 1) fail(labels_path, 3, "expected [n] labels");
   if (images.dims[0] != labels.dims[0]) {
-    throw std::runtime_error(images_path + ": " + std::to_string(images.dims[0]) + " images but " + labels_path +
-                             " has " + std::to_string(labels.dims[0]) + " labels");
+    throw sim::BadInputFile(sim::printable(images_path) + ": " + std::to_string(images.dims[0]) + " images but " +
+                            sim::printable(labels_path) + " has " + std::to_string(labels.dims[0]) + " labels");
   }
   for (std::size_t i = 0; i < labels.values.size(); ++i) {
     if (labels.values[i] >= classes) {
@@ -187,8 +180,8 @@ ImageDataset assemble_idx(IdxArray images, IdxArray labels, const std::string& i
 // {train,t10k}-KIND-ubyte, or its .gz when the plain file is absent.
 std::string fashion_mnist_file(const std::string& directory, bool train, const std::string& kind) {
   const std::string base = directory + "/" + (train ? "train" : "t10k") + "-" + kind + "-ubyte";
-  std::ifstream plain(base);
-  return plain ? base : base + ".gz";
+  std::error_code ec;
+  return std::filesystem::exists(base, ec) ? base : base + ".gz";
 }
 
 const std::vector<std::string> kFashionMnistClasses = {"T-shirt/top", "Trouser", "Pullover", "Dress", "Coat",

@@ -1,9 +1,11 @@
 #include "autonomy/classify/train_job.hpp"
 
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -11,11 +13,85 @@
 #include "autonomy/nn/parallel.hpp"
 #include "autonomy/nn/quantize.hpp"
 #include "autonomy/nn/safetensors.hpp"
+#include "sim/bounded_file.hpp"
+#include "sim/numeric_divergence.hpp"
+#include "sim/printable.hpp"
+#include "sim/strict_json.hpp"
 
 namespace mite::classify {
 namespace {
 
 using nlohmann::json;
+
+// The ranges a model spec and its preprocessing may take, in a training config and in the
+// metadata of weights (bounded before any model is built from them: docs/RELIABILITY.md).
+struct Bounds {
+  double lo, hi;
+};
+struct IntegerBounds {
+  std::int64_t lo, hi;
+};
+constexpr Bounds kWidth{0.05, 4.0};
+constexpr IntegerBounds kInputChannels{1, 3};
+constexpr IntegerBounds kInputSize{8, 256};
+constexpr IntegerBounds kClasses{2, 1000};
+constexpr Bounds kDropout{-1.0, 0.95};
+constexpr Bounds kMean{-10.0, 10.0};
+constexpr Bounds kStd{1e-6, 10.0};
+constexpr IntegerBounds kPadTo{1, 256};
+constexpr IntegerBounds kContentSize{1, 256};
+
+// Reads metadata fields of weights, refusing a missing, mistyped or out-of-range one by its
+// name: sim::BadInputFile, with the range and never the file's value.
+class MetadataFields {
+ public:
+  MetadataFields(const std::string& text, std::string source, std::string entry) : source_(std::move(source)), entry_(std::move(entry)) {
+    try {
+      object_ = sim::parse_json_strict<json>(text);
+    } catch (const sim::StrictJsonError& e) {
+      refuse(e.pointer(), e.problem());
+    } catch (const json::exception& e) {
+      refuse("", "not valid JSON: " + sim::json_error_summary(e.what()));
+    }
+    if (!object_.is_object()) refuse("", "not a JSON object");
+  }
+  double number(const std::string& key, Bounds b, std::optional<double> fallback = std::nullopt) const {
+    const auto it = object_.find(key);
+    if (it == object_.end() && fallback) return *fallback;
+    if (it == object_.end() || !it->is_number() || !(it->get<double>() >= b.lo && it->get<double>() <= b.hi))
+      refuse("/" + key, "expected a number in [" + format(b.lo) + ", " + format(b.hi) + "]");
+    return it->get<double>();
+  }
+  std::int64_t integer(const std::string& key, IntegerBounds b) const {
+    const auto it = object_.find(key);
+    const bool in_range = it != object_.end() && it->is_number_integer() &&
+                          (it->is_number_unsigned() ? it->get<std::uint64_t>() <= static_cast<std::uint64_t>(b.hi)
+                                                    : it->get<std::int64_t>() >= b.lo && it->get<std::int64_t>() <= b.hi) &&
+                          it->get<std::int64_t>() >= b.lo;
+    if (!in_range)
+      refuse("/" + key, "expected an integer in [" + std::to_string(b.lo) + ", " + std::to_string(b.hi) + "]");
+    return it->get<std::int64_t>();
+  }
+  std::string text(const std::string& key) const {
+    const auto it = object_.find(key);
+    if (it == object_.end() || !it->is_string()) refuse("/" + key, "expected a string");
+    return it->get<std::string>();
+  }
+
+ private:
+  [[noreturn]] void refuse(const std::string& pointer, const std::string& problem) const {
+    throw sim::BadInputFile(sim::printable(source_) + ": metadata " + entry_ + sim::printable(pointer) + ": " + problem);
+  }
+  static std::string format(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+  }
+  json object_;
+  std::string source_, entry_;
+};
+// A training config is a hand-written JSON file like a scenario.
+constexpr std::uint64_t kMaxTrainConfigBytes = 16u << 20;
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -131,11 +207,11 @@ TrainJob parse_train_job(const json& config) {
     const Section m(root.at("model"), "/model", {"family", "width", "input_channels", "input_size", "classes", "dropout"});
     job.model.family = parse_family(m.choice("family", "microbotnet",
                                              {"microbotnet", "mobilenetv3-small", "mobilenet-v1", "fd-mobilenet", "squeezenet"}));
-    job.model.width = m.number("width", 0.32, 0.05, 4.0);
-    job.model.input_channels = m.integer("input_channels", 1, 1, 3);
-    job.model.input_size = m.integer("input_size", 32, 8, 256);
-    job.model.classes = m.integer("classes", 10, 2, 1000);
-    job.model.dropout = m.number("dropout", -1.0, -1.0, 0.95);
+    job.model.width = m.number("width", 0.32, kWidth.lo, kWidth.hi);
+    job.model.input_channels = m.integer("input_channels", 1, kInputChannels.lo, kInputChannels.hi);
+    job.model.input_size = m.integer("input_size", 32, kInputSize.lo, kInputSize.hi);
+    job.model.classes = m.integer("classes", 10, kClasses.lo, kClasses.hi);
+    job.model.dropout = m.number("dropout", -1.0, kDropout.lo, kDropout.hi);
   } else {
     job.model.input_channels = 1;
   }
@@ -179,8 +255,8 @@ TrainJob parse_train_job(const json& config) {
   job.training.preprocess = {job.model.input_size, 0.2860f, 0.3530f};
   if (root.has("normalisation")) {
     const Section n(root.at("normalisation"), "/normalisation", {"mean", "std"});
-    job.training.preprocess.mean = static_cast<float>(n.number("mean", 0.2860, -10.0, 10.0));
-    job.training.preprocess.std = static_cast<float>(n.number("std", 0.3530, 1e-6, 10.0));
+    job.training.preprocess.mean = static_cast<float>(n.number("mean", 0.2860, kMean.lo, kMean.hi));
+    job.training.preprocess.std = static_cast<float>(n.number("std", 0.3530, kStd.lo, kStd.hi));
   }
   job.output_directory = root.text("output", "mite-train");
   job.progress_every = root.integer("progress_every", 50, 0, 1'000'000);
@@ -188,13 +264,22 @@ TrainJob parse_train_job(const json& config) {
 }
 
 TrainJob read_train_job(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open");
+  std::string text;
+  try {
+    text = sim::read_file_bounded(path, kMaxTrainConfigBytes);
+  } catch (const sim::BadInputFile& e) {
+    throw std::invalid_argument(e.what());
+  }
   json config;
   try {
-    config = json::parse(in);
+    config = sim::parse_json_strict<json>(text);
+  } catch (const sim::StrictJsonError& e) {  // a duplicate key, an underflow: by path
+    throw std::invalid_argument(sim::printable(path) + ": " + sim::printable(e.what()));
   } catch (const json::parse_error& e) {
-    throw std::invalid_argument(path + ": byte " + std::to_string(e.byte) + ": not valid JSON: " + e.what());
+    throw std::invalid_argument(sim::printable(path) + ": byte " + std::to_string(e.byte) + ": not valid JSON: " +
+                                sim::printable(e.what()));
+  } catch (const json::exception& e) {  // a number beyond double
+    throw std::invalid_argument(sim::printable(path) + ": not valid JSON: " + sim::printable(e.what()));
   }
   try {
     return parse_train_job(config);
@@ -280,34 +365,42 @@ TrainOutcome run_train_job(const TrainJob& job, std::ostream& log, const TrainPr
 }
 
 Classifier load_classifier(const std::string& weights_path) {
-  const nn::SafetensorsFile file = nn::read_safetensors(weights_path);
+  return load_classifier(nn::read_safetensors(weights_path), weights_path);
+}
+
+Classifier load_classifier(const nn::SafetensorsFile& file, const std::string& weights_path) {
   if (!file.metadata.count("mite.model") || !file.metadata.count("mite.preprocess")) {
-    throw std::invalid_argument(weights_path + ": no mite.model / mite.preprocess metadata (not written by mite train)");
+    throw sim::BadInputFile(sim::printable(weights_path) + ": no mite.model / mite.preprocess metadata (not written by mite train)");
   }
+  // Every field is bounded before the model is built: a class count or width from the file
+  // sizes every allocation that follows.
   Classifier c;
+  const MetadataFields m(file.metadata.at("mite.model"), weights_path, "mite.model");
   try {
-    const json m = json::parse(file.metadata.at("mite.model"));
-    c.spec.family = parse_family(m.at("family").get<std::string>());
-    c.spec.width = m.at("width").get<double>();
-    c.spec.input_channels = m.at("input_channels").get<std::int64_t>();
-    c.spec.input_size = m.at("input_size").get<std::int64_t>();
-    c.spec.classes = m.at("classes").get<std::int64_t>();
-    c.spec.dropout = m.value("dropout", -1.0);
-    const json p = json::parse(file.metadata.at("mite.preprocess"));
-    c.preprocess = {p.at("pad_to").get<std::int64_t>(), p.at("mean").get<float>(), p.at("std").get<float>()};
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(weights_path + ": malformed mite metadata: " + e.what());
+    c.spec.family = parse_family(m.text("family"));
+  } catch (const std::invalid_argument&) {
+    throw sim::BadInputFile(sim::printable(weights_path) + ": metadata mite.model/family: not a model family mite builds");
+  }
+  c.spec.width = m.number("width", kWidth);
+  c.spec.input_channels = m.integer("input_channels", kInputChannels);
+  c.spec.input_size = m.integer("input_size", kInputSize);
+  c.spec.classes = m.integer("classes", kClasses);
+  c.spec.dropout = m.number("dropout", kDropout, -1.0);
+  const MetadataFields p(file.metadata.at("mite.preprocess"), weights_path, "mite.preprocess");
+  c.preprocess = {p.integer("pad_to", kPadTo), static_cast<float>(p.number("mean", kMean)),
+                  static_cast<float>(p.number("std", kStd))};
+  if (file.metadata.count("mite.dataset_image_size")) {
+    const std::string& text = file.metadata.at("mite.dataset_image_size");
+    std::int64_t size = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), size);
+    if (error != std::errc() || end != text.data() + text.size() || size < kContentSize.lo || size > kContentSize.hi)
+      throw sim::BadInputFile(sim::printable(weights_path) + ": metadata mite.dataset_image_size: expected an integer in [" +
+                              std::to_string(kContentSize.lo) + ", " + std::to_string(kContentSize.hi) + "]");
+    c.content_size = size;
   }
   c.model = build_model(c.spec);
   nn::load_state(*c.model, file, weights_path);
   for (const auto& [key, value] : file.metadata) c.metadata[key] = value;
-  if (file.metadata.count("mite.dataset_image_size")) {
-    try {
-      c.content_size = std::stoll(file.metadata.at("mite.dataset_image_size"));
-    } catch (const std::exception&) {
-      throw std::invalid_argument(weights_path + ": malformed mite.dataset_image_size metadata");
-    }
-  }
   return c;
 }
 

@@ -12,6 +12,7 @@
 #include "autonomy/classify/models.hpp"
 #include "autonomy/classify/trainer.hpp"
 #include "autonomy/nn/op_counts.hpp"
+#include "autonomy/nn/safetensors.hpp"
 
 namespace mite::classify {
 
@@ -66,6 +67,8 @@ struct Classifier {
 };
 // Reads weights written by run_train_job (the spec comes from the file's metadata).
 Classifier load_classifier(const std::string& weights_path);
+// The same from a safetensors file already read; `source` names it in messages.
+Classifier load_classifier(const nn::SafetensorsFile& file, const std::string& source);
 // Top-1 and per-class accuracy on a dataset's test split, as JSON (what `mite eval --json` prints).
 nlohmann::json evaluate_classifier(const std::string& weights_path, const DatasetChoice& dataset);
 

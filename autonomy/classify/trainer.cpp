@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
 
 #include "autonomy/nn/loss.hpp"
 #include "autonomy/nn/memory.hpp"
+#include "sim/numeric_divergence.hpp"
 
 namespace mite::classify {
 namespace {
@@ -75,8 +77,18 @@ EvalReport evaluate(nn::Layer& model, const ImageDataset& data, const Preprocess
   for (std::int64_t start = 0; start < data.size(); start += batch_size) {
     indices.resize(static_cast<std::size_t>(std::min(batch_size, data.size() - start)));
     std::iota(indices.begin(), indices.end(), start);
-    const std::vector<std::int64_t> predicted =
-        nn::argmax_rows(model.forward(make_batch(data, indices, preprocess), nn::Mode::inference));
+    const nn::Tensor logits = model.forward(make_batch(data, indices, preprocess), nn::Mode::inference);
+    // A NaN (weights, or a preprocess that divides by zero) would make argmax pick class 0 and
+    // the accuracy look merely poor: stop instead, as a run does (exit 3).
+    for (std::size_t i = 0; i < logits.values().size(); ++i) {
+      if (!std::isfinite(logits.values()[i])) {
+        const std::size_t classes = logits.values().size() / indices.size();
+        throw sim::NumericDivergence("network output is not finite: image " + std::to_string(start + static_cast<std::int64_t>(i / classes)) +
+                                     ", logit " + std::to_string(i % classes) + " of " + std::to_string(classes) + " is " +
+                                     (std::isnan(logits.values()[i]) ? "nan" : "inf"));
+      }
+    }
+    const std::vector<std::int64_t> predicted = nn::argmax_rows(logits);
     for (std::size_t i = 0; i < indices.size(); ++i) {
       const std::size_t label = data.labels[static_cast<std::size_t>(indices[i])];
       ++seen[label];

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/strict_json.hpp"
+
 #include "autonomy/nn/optim.hpp"
 #include "autonomy/nn/safetensors.hpp"
 
@@ -137,7 +139,7 @@ MlpDynamicsEnsemble MlpDynamicsEnsemble::from_safetensors(const nn::SafetensorsF
   std::vector<int> hidden;
   std::int64_t members = 0;
   try {
-    const nlohmann::json j = nlohmann::json::parse(file.metadata.at("mite.model"));
+    const nlohmann::json j = sim::parse_json_strict<nlohmann::json>(file.metadata.at("mite.model"));
     model.state_dimension_ = j.at("state_dimension").get<Eigen::Index>();
     model.action_dimension_ = j.at("action_dimension").get<Eigen::Index>();
     members = j.at("ensemble_size").get<std::int64_t>();
@@ -152,8 +154,10 @@ MlpDynamicsEnsemble MlpDynamicsEnsemble::from_safetensors(const nn::SafetensorsF
       throw std::invalid_argument("dimensions, ensemble size or hidden units out of range");
     model.inputs_ = standardiser_from_json(j.at("inputs"), model.state_dimension_ + model.action_dimension_);
     model.deltas_ = standardiser_from_json(j.at("deltas"), model.state_dimension_);
+  } catch (const sim::StrictJsonError& e) {  // a key twice, an underflow
+    throw std::invalid_argument(path + ": mite.model metadata " + e.what());
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path + ": malformed mite.model metadata: " + e.what());
+    throw std::invalid_argument(path + ": malformed mite.model metadata: " + sim::json_error_summary(e.what()));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(path + ": mite.model metadata: " + e.what());
   }

@@ -1,6 +1,7 @@
 #include "autonomy/navigate/kitti_io.hpp"
 
 #include "render/image_codecs.hpp"
+#include "render/image_header.hpp"
 
 #include <opencv2/imgcodecs.hpp>  // the cv::IMREAD_* flags only
 
@@ -9,8 +10,12 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
+
+#include "sim/bounded_file.hpp"
+#include "sim/printable.hpp"
 
 namespace mite::navigate {
 
@@ -18,10 +23,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Bad input (exit 2): the file (escaped) and line; messages never quote the file's text.
 [[noreturn]] void fail(const fs::path& path, std::size_t line, const std::string& what) {
-  std::string where = path.string();
+  std::string where = sim::printable(path.string());
   if (line > 0) where += ":" + std::to_string(line);
-  throw std::runtime_error(where + ": " + what);
+  throw sim::BadInputFile(where + ": " + what);
 }
 
 std::vector<std::string> split_whitespace(const std::string& line) {
@@ -36,11 +42,11 @@ std::vector<std::string> split_whitespace(const std::string& line) {
   return tokens;
 }
 
-double parse_number(const std::string& token, const fs::path& path, std::size_t line) {
+double parse_number(const std::string& token, const fs::path& path, std::size_t line, std::size_t field) {
   double value = 0.0;
   auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(value)) {
-    fail(path, line, "not a finite number: '" + token + "'");
+    fail(path, line, "field " + std::to_string(field) + " is not a finite number");
   }
   return value;
 }
@@ -51,15 +57,24 @@ ProjectionMatrix parse_matrix(const std::vector<std::string>& tokens, std::size_
     fail(path, line, "expected 12 numbers (a 3 x 4 row-major matrix), got " + std::to_string(tokens.size() - first));
   }
   ProjectionMatrix m;
-  for (int k = 0; k < 12; ++k) m(k / 4, k % 4) = parse_number(tokens[first + static_cast<std::size_t>(k)], path, line);
+  for (int k = 0; k < 12; ++k) {
+    const std::size_t field = first + static_cast<std::size_t>(k);
+    m(k / 4, k % 4) = parse_number(tokens[field], path, line, field + 1);
+  }
   return m;
 }
 
-// Calls on_line(tokens, line_number) for every non-blank line of a text file.
+// Calls on_line(tokens, line_number) for every non-blank line of a text file, read whole and
+// bounded (kMaxKittiTextBytes).
 template <typename OnLine>
 void for_each_line(const fs::path& path, const char* what, OnLine on_line) {
-  std::ifstream in(path);
-  if (!in) fail(path, 0, std::string("cannot open ") + what + " (missing or unreadable)");
+  std::string text;
+  try {
+    text = sim::read_file_bounded(path, kMaxKittiTextBytes);
+  } catch (const sim::BadInputFile& e) {
+    throw sim::BadInputFile(e.what() + std::string(" (") + what + ")");
+  }
+  std::istringstream in(text);
   std::string line;
   std::size_t number = 0;
   while (std::getline(in, line)) {
@@ -117,9 +132,9 @@ KittiCalibration read_kitti_calibration(const fs::path& path) {
   KittiCalibration calibration;
   for_each_line(path, "KITTI calibration file", [&](const std::vector<std::string>& tokens, std::size_t number) {
     const std::string& key = tokens[0];
-    if (key.size() < 2 || key.back() != ':') fail(path, number, "expected 'NAME: 12 numbers', got '" + key + "'");
+    if (key.size() < 2 || key.back() != ':') fail(path, number, "expected 'NAME: 12 numbers'");
     const std::string name = key.substr(0, key.size() - 1);
-    if (calibration.entries.count(name) != 0) fail(path, number, "duplicate entry " + name);
+    if (calibration.entries.count(name) != 0) fail(path, number, "duplicate entry " + sim::printable(name));
     calibration.entries.emplace(name, parse_matrix(tokens, 1, path, number));
   });
   if (calibration.entries.count("P0") == 0) fail(path, 0, "no P0 entry (the left greyscale camera's projection matrix)");
@@ -190,7 +205,7 @@ KittiSequence read_kitti_sequence(const fs::path& sequence_directory, const fs::
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] != frame_name(i)) {
       fail(image_dir / frame_name(i), 0, "missing frame (frames must be numbered 000000.png upwards without gaps; found " +
-                                             names[i] + " instead)");
+                                             sim::printable(names[i]) + " instead)");
     }
     sequence.image_files.push_back(image_dir / names[i]);
   }
@@ -201,7 +216,7 @@ KittiSequence read_kitti_sequence(const fs::path& sequence_directory, const fs::
   if (fs::exists(times_file, ec)) {
     for_each_line(times_file, "KITTI times file", [&](const std::vector<std::string>& tokens, std::size_t number) {
       if (tokens.size() != 1) fail(times_file, number, "expected one timestamp per line");
-      sequence.times.push_back(parse_number(tokens[0], times_file, number));
+      sequence.times.push_back(parse_number(tokens[0], times_file, number, 1));
     });
     if (sequence.times.size() != sequence.image_files.size()) {
       fail(times_file, 0, "has " + std::to_string(sequence.times.size()) + " timestamps for " +
@@ -232,8 +247,11 @@ cv::Mat load_kitti_image(const KittiSequence& sequence, std::size_t index) {
                             std::to_string(sequence.image_files.size()) + " frames");
   }
   const fs::path& path = sequence.image_files[index];
-  cv::Mat image = render::imread_file(path.string(), cv::IMREAD_GRAYSCALE);
-  if (image.empty()) fail(path, 0, "cannot read image (missing or not a PNG)");
+  const render::ImageLimits limits;
+  const std::vector<std::uint8_t> bytes = sim::read_bytes_bounded(path, limits.max_file_bytes);
+  render::check_image_header(bytes, path.string(), limits);  // bounded before decoding
+  cv::Mat image = render::imdecode_bytes(bytes, cv::IMREAD_GRAYSCALE);
+  if (image.empty()) fail(path, 0, "cannot decode the PNG");
   return image;
 }
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -18,6 +19,10 @@
 #include "autonomy/navigate/trajectory.hpp"
 
 namespace mite::navigate {
+
+// The largest KITTI text file read (poses, calibration, times): a 4541-frame sequence's poses
+// are about 1 MB.
+inline constexpr std::uint64_t kMaxKittiTextBytes = 64ull << 20;
 
 using ProjectionMatrix = Eigen::Matrix<double, 3, 4>;
 

@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/bounded_file.hpp"
+#include "sim/printable.hpp"
+
 namespace mite::navigate {
 
 namespace {
@@ -14,10 +17,11 @@ namespace {
 constexpr const char* kMagic = "mite-slipd-mask";
 constexpr int kVersion = 1;
 
+// Bad input (exit 2): the file (escaped) and line; messages never quote the file's text.
 [[noreturn]] void fail(const std::filesystem::path& path, int line, const std::string& what) {
-  std::string where = path.string();
+  std::string where = sim::printable(path.string());
   if (line > 0) where += ":" + std::to_string(line);
-  throw std::runtime_error(where + ": " + what);
+  throw sim::BadInputFile(where + ": " + what);
 }
 
 std::string format_number(double v) {
@@ -55,8 +59,11 @@ void save_slipd_mask(const std::filesystem::path& path, const SlipdMask& mask) {
 }
 
 SlipdMask load_slipd_mask(const std::filesystem::path& path, int expected_patch_size) {
-  std::ifstream in(path);
-  if (!in) fail(path, 0, "cannot open Leaky-SLIPD mask file (missing or unreadable)");
+  return parse_slipd_mask(sim::read_file_bounded(path, kMaxSlipdMaskBytes), path, expected_patch_size);
+}
+
+SlipdMask parse_slipd_mask(const std::string& text, const std::filesystem::path& path, int expected_patch_size) {
+  std::istringstream in(text);
 
   std::string line;
   int line_number = 0;
@@ -95,7 +102,7 @@ SlipdMask load_slipd_mask(const std::filesystem::path& path, int expected_patch_
     int n = 0;
     auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
     if (ec != std::errc() || ptr != value.data() + value.size() || n < 3 || n > 31 || n % 2 == 0) {
-      fail(path, line_number, "patch_size must be an odd integer in [3, 31], got '" + value + "'");
+      fail(path, line_number, "patch_size must be an odd integer in [3, 31]");
     }
     mask.patch_size = n;
   }
@@ -105,7 +112,7 @@ SlipdMask load_slipd_mask(const std::filesystem::path& path, int expected_patch_
   }
   read_key("leak", value);
   if (!parse_double(value, mask.leak) || !(mask.leak >= 0.0 && mask.leak < 1.0)) {
-    fail(path, line_number, "leak must be a number in [0, 1), got '" + value + "'");
+    fail(path, line_number, "leak must be a number in [0, 1)");
   }
 
   const auto expected = static_cast<std::size_t>(mask.patch_size) * static_cast<std::size_t>(mask.patch_size);
@@ -114,7 +121,7 @@ SlipdMask load_slipd_mask(const std::filesystem::path& path, int expected_patch_
     std::string token;
     while (fields >> token) {
       double w = 0.0;
-      if (!parse_double(token, w)) fail(path, line_number, "not a number: '" + token + "'");
+      if (!parse_double(token, w)) fail(path, line_number, "weight " + std::to_string(mask.weights.size() + 1) + " is not a number");
       mask.weights.push_back(w);
       if (mask.weights.size() > expected) {
         fail(path, line_number, "too many weights: expected " + std::to_string(expected) + " (patch_size " +

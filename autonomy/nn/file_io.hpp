@@ -6,8 +6,8 @@
 
 namespace mite::nn {
 
-// Throws std::runtime_error naming the file when it cannot be opened or read, or when it is
-// larger than max_bytes.
+// Throws sim::BadInputFile (a std::runtime_error) naming the file when it is missing, a
+// directory, unreadable, or larger than max_bytes (bounded while reading, whatever its kind).
 std::vector<std::uint8_t> read_binary_file(const std::string& path, std::uint64_t max_bytes);
 
 }  // namespace mite::nn

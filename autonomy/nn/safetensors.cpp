@@ -12,6 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/bounded_file.hpp"
+#include "sim/printable.hpp"
+#include "sim/strict_json.hpp"
+
 namespace mite::nn {
 
 // Tensors are copied byte for byte; a big-endian host would need swaps on every value.
@@ -19,8 +23,10 @@ static_assert(std::endian::native == std::endian::little, "safetensors I/O assum
 
 namespace {
 
+// Bad input (exit 2). Names from the header are escaped; no message quotes the file's bytes
+// before the header has parsed as JSON (the header length is never echoed).
 [[noreturn]] void fail(const std::string& source, std::uint64_t offset, const std::string& problem) {
-  throw std::runtime_error(source + ": byte " + std::to_string(offset) + ": " + problem);
+  throw sim::BadInputFile(sim::printable(source) + ": byte " + std::to_string(offset) + ": " + sim::printable(problem));
 }
 
 std::uint64_t dtype_size(DType dtype) { return dtype == DType::f32 ? 4 : 8; }
@@ -55,21 +61,21 @@ SafetensorsFile parse_safetensors(std::span<const std::uint8_t> bytes, const std
   std::uint64_t header_size = 0;
   std::memcpy(&header_size, bytes.data(), 8);
   if (header_size > limits.max_header_bytes) {
-    fail(source, 0, "header length " + std::to_string(header_size) + " exceeds the limit of " +
-                        std::to_string(limits.max_header_bytes));
+    fail(source, 0, "header length exceeds the limit of " + std::to_string(limits.max_header_bytes) + " bytes");
   }
   if (header_size > bytes.size() - 8) {
-    fail(source, 0, "header length " + std::to_string(header_size) + " runs past the end of the file (" +
-                        std::to_string(bytes.size()) + " bytes)");
+    fail(source, 0, "header length runs past the end of the file (" + std::to_string(bytes.size()) + " bytes)");
   }
   const char* header_begin = reinterpret_cast<const char*>(bytes.data() + 8);
   nlohmann::json header;
   try {
-    header = nlohmann::json::parse(header_begin, header_begin + header_size);
+    header = sim::parse_json_strict<nlohmann::json>(header_begin, header_begin + header_size);
+  } catch (const sim::StrictJsonError& e) {  // a tensor named twice, an underflow, deep nesting
+    fail(source, 8, std::string("header ") + e.what());
   } catch (const nlohmann::json::parse_error& e) {
-    fail(source, 8 + (e.byte > 0 ? e.byte - 1 : 0), std::string("header is not valid JSON: ") + e.what());
+    fail(source, 8 + (e.byte > 0 ? e.byte - 1 : 0), "header is not valid JSON: " + sim::json_error_summary(e.what()));
   } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
-    fail(source, 8, std::string("header is not valid JSON: ") + e.what());
+    fail(source, 8, "header is not valid JSON: " + sim::json_error_summary(e.what()));
   }
   if (!header.is_object()) fail(source, 8, "header is not a JSON object");
 
@@ -155,8 +161,24 @@ SafetensorsFile parse_safetensors(std::span<const std::uint8_t> bytes, const std
   return file;
 }
 
+std::vector<std::uint8_t> read_safetensors_bytes(const std::string& path, const SafetensorsLimits& limits) {
+  // In steps, so that a stream refused by its header (/dev/zero: an empty header; random bytes:
+  // an absurd header length) is not read on to the file limit first.
+  sim::BoundedReader reader(path, limits.max_file_bytes);
+  std::vector<std::uint8_t> bytes;
+  reader.read(bytes, 8);
+  std::uint64_t header_size = 0;
+  if (bytes.size() == 8) std::memcpy(&header_size, bytes.data(), 8);
+  if (bytes.size() < 8 || header_size > limits.max_header_bytes) return bytes;  // the parser refuses these
+  reader.read(bytes, header_size);
+  const auto* header = reinterpret_cast<const char*>(bytes.data() + 8);
+  if (bytes.size() < 8 + header_size || !nlohmann::json::accept(header, header + (bytes.size() - 8))) return bytes;
+  reader.read_rest(bytes);
+  return bytes;
+}
+
 SafetensorsFile read_safetensors(const std::string& path, const SafetensorsLimits& limits) {
-  return parse_safetensors(read_binary_file(path, limits.max_file_bytes), path, limits);
+  return parse_safetensors(read_safetensors_bytes(path, limits), path, limits);
 }
 
 std::vector<std::uint8_t> serialise_safetensors(const SafetensorsFile& file) {
@@ -234,7 +256,7 @@ void load_state(Layer& model, const SafetensorsFile& file, const std::string& so
   }
   for (const NamedTensor& t : file.tensors)
     if (!expected.count(t.name)) problems += "\n  unexpected " + t.name;
-  if (!problems.empty()) throw std::runtime_error(source + ": state does not match the model:" + problems);
+  if (!problems.empty()) throw sim::BadInputFile(sim::printable(source) + ": state does not match the model:" + sim::printable(problems, sim::LineBreaks::keep));
   for (StateEntry& e : entries) {
     const NamedTensor* t = file.find(e.name);
     if (e.counter) {

@@ -39,6 +39,10 @@ struct SafetensorsLimits {
 SafetensorsFile parse_safetensors(std::span<const std::uint8_t> bytes, const std::string& source,
                                   const SafetensorsLimits& limits = {});
 SafetensorsFile read_safetensors(const std::string& path, const SafetensorsLimits& limits = {});
+// The file's bytes, for parse_safetensors: read in steps, bounded by limits.max_file_bytes, and
+// no further than the first 8 bytes (or the header) when those already fail, so that a stream
+// such as /dev/zero is refused by its header and not read on to the limit.
+std::vector<std::uint8_t> read_safetensors_bytes(const std::string& path, const SafetensorsLimits& limits = {});
 std::vector<std::uint8_t> serialise_safetensors(const SafetensorsFile& file);
 void write_safetensors(const std::string& path, const SafetensorsFile& file);
 

@@ -27,14 +27,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json parse_config(const std::string& path) {
-  const std::string text = read_input_file(path, "training config");
-  try {
-    json doc = json::parse(text);
-    if (!doc.is_object()) throw InputError({path + ": expected a JSON object at the top level"});
-    return doc;
-  } catch (const json::parse_error& e) {
-    throw InputError({path + ": malformed JSON (byte " + std::to_string(e.byte) + ")"});
-  }
+  json doc = parse_input_json(read_input_file(path, "training config"), path);
+  if (!doc.is_object()) throw InputError({path + ": expected a JSON object at the top level"});
+  return doc;
 }
 
 // Seeds of the random 8-tap baseline masks (fixed, so every trained mask meets the same ones).

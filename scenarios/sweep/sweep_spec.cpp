@@ -9,7 +9,9 @@
 
 #include "scenarios/json_reader.hpp"
 #include "scenarios/load.hpp"
+#include "sim/printable.hpp"
 #include "sim/sha256.hpp"
+#include "sim/strict_json.hpp"
 
 namespace mite::scenarios {
 namespace {
@@ -19,14 +21,14 @@ namespace fs = std::filesystem;
 Json parse_sweep_text(const std::string& path) {
   const std::string text = read_input_file(path, "sweep");
   try {
-    // The callback refuses deep nesting as the parser meets it.
-    return Json::parse(text, [&](int depth, Json::parse_event_t, Json&) {
-      if (depth > kMaxNestingDepth)
-        throw InputError({path + ": JSON nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"});
-      return true;
-    });
+    // Deep nesting is refused as the parser meets it; duplicate keys and underflows by path.
+    return sim::parse_json_strict<Json>(text, kMaxNestingDepth);
+  } catch (const sim::StrictJsonError& e) {
+    if (e.kind() == sim::StrictJsonError::Kind::too_deep)
+      throw InputError({sim::printable(path) + ": JSON nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"});
+    throw InputError({sim::printable(e.what())});
   } catch (const Json::exception& e) {  // parse errors, and numbers too large for a double
-    throw InputError({path + ": invalid JSON: " + std::string(e.what())});
+    throw InputError({sim::printable(path) + ": invalid JSON: " + sim::printable(e.what())});
   }
 }
 

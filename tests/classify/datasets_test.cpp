@@ -124,7 +124,7 @@ TEST(Idx, RejectsATruncatedGzipStream) {
   compressed.resize(compressed.size() / 2);
   write(dir.file("cut.gz"), compressed);
   EXPECT_NE(error_of([&] { read_idx(dir.file("cut.gz")); }).find("gzip stream"), std::string::npos);
-  EXPECT_NE(error_of([&] { read_idx(dir.file("missing.gz")); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(error_of([&] { read_idx(dir.file("missing.gz")); }).find("missing.gz: no such file"), std::string::npos);
 }
 
 TEST(Idx, LabelsAreCheckedAgainstTheImages) {

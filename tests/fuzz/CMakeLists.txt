@@ -62,6 +62,7 @@ mite_add_fuzz_target(idx LIBS mite_classify)
 mite_add_fuzz_target(cifar10 LIBS mite_classify)
 mite_add_fuzz_target(kitti_poses LIBS mite_navigate)
 mite_add_fuzz_target(kitti_calib LIBS mite_navigate)
+mite_add_fuzz_target(image_header LIBS mite_render)
 
 # All fuzz executables, for `cmake --build <dir> --target mite_fuzz_targets`.
 list(TRANSFORM MITE_FUZZ_TARGET_NAMES PREPEND fuzz_ OUTPUT_VARIABLE fuzz_executables)

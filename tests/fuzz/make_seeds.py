@@ -7,6 +7,7 @@ import json
 import pathlib
 import shutil
 import struct
+import zlib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
@@ -26,7 +27,9 @@ def scenario_seeds():
     for f in sorted((ROOT / "scenarios" / "examples").glob("*.json")):
         shutil.copyfile(f, corpus("scenario") / ("example_" + f.name))
     for f in sorted((ROOT / "tests" / "scenarios" / "malformed").glob("*.json")):
-        if f.stat().st_size <= 4096:  # the huge-array cases are too big to be useful seeds
+        # The huge-array cases are too big to be useful seeds; a texture of /dev/zero reads 64 MiB
+        # on every execution.
+        if f.stat().st_size <= 4096 and f.name != "texture_dev_zero.json":
             shutil.copyfile(f, corpus("scenario") / ("malformed_" + f.name))
 
 
@@ -47,6 +50,9 @@ def override_seeds():
         "task": "/robots/0/tasks/0/placement=\"offload\"\n/robots/0/tasks/0/macs=1e30",
         "whole_document": "/=1",
         "many": "\n".join("/robots/%d/name=r%d" % (i, i) for i in range(4)),
+        "duplicate_key_in_value": '/physics={"dt_s": 0.001, "dt_s": 0.002}',
+        "underflow": "/duration_s=1e-400",
+        "control_bytes_in_pointer": "/dur\x1b[31mation=1",
     }
     for name, text in seeds.items():
         write("override", name + ".txt", text)
@@ -64,6 +70,31 @@ def safetensors(tensors, metadata=None):
     return struct.pack("<Q", len(text)) + text + data
 
 
+def png(width, height, depth=8, colour_type=0, rows=None, ihdr_only=False):
+    """A PNG: IHDR, then (unless ihdr_only) one IDAT of `rows` (filter byte + samples) and IEND."""
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+    out = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, depth, colour_type, 0, 0, 0))
+    if ihdr_only:
+        return out
+    if rows is None:
+        rows = b"".join(b"\0" + bytes((x * 37 + y * 11) % 256 for x in range(width)) for y in range(height))
+    return out + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b"")
+
+
+def image_header_seeds():
+    write("image_header", "valid_grey_7x5.png", png(7, 5))
+    write("image_header", "valid_rgb_4x3.png", png(4, 3, 8, 2, b"".join(b"\0" + bytes(range(12)) for _ in range(3))))
+    write("image_header", "valid_grey16_2x2.png", png(2, 2, 16, 0, b"\0\1\2\3\4" * 2))
+    write("image_header", "huge_30000x30000.png", png(30000, 30000, ihdr_only=True))
+    write("image_header", "over_side_limit.png", png(513, 1, ihdr_only=True))
+    write("image_header", "bad_depth_for_colour.png", png(2, 2, 16, 3, ihdr_only=True))
+    write("image_header", "zero_width.png", png(0, 4, ihdr_only=True))
+    write("image_header", "truncated_ihdr.png", png(8, 8, ihdr_only=True)[:20])
+    write("image_header", "header_lies_about_size.png", png(7, 5)[:16] + struct.pack(">II", 9, 9) + png(7, 5)[24:])
+    write("image_header", "not_png.txt", b"root:x:0:0:root:/root:/bin/bash\n")
+
+
 def safetensors_seeds():
     weight = struct.pack("<6f", 1, -2, 0.5, 0, 3, 1e-3)
     step = struct.pack("<q", 7)
@@ -74,6 +105,12 @@ def safetensors_seeds():
     write("safetensors", "shape_mismatch.safetensors", safetensors({"w": ("F32", [3, 3], weight)}))
     write("safetensors", "unsupported_dtype.safetensors", safetensors({"w": ("F16", [3], b"\0" * 6)}))
     write("safetensors", "short.safetensors", b"\x02\0\0")
+    dup = b'{"w": {"dtype": "F32", "shape": [1], "data_offsets": [0, 4]}, "w": {"dtype": "F32", "shape": [1], "data_offsets": [0, 4]}}'
+    write("safetensors", "duplicate_tensor.safetensors", struct.pack("<Q", len(dup)) + dup + b"\0" * 4)
+    meta = b'{"__metadata__": {"a": "1", "a": "2"}}'
+    write("safetensors", "duplicate_metadata_key.safetensors", struct.pack("<Q", len(meta)) + meta)
+    under = b'{"w": {"dtype": "F32", "shape": [1], "data_offsets": [0, 4], "x": 1e-400}}'
+    write("safetensors", "header_number_underflow.safetensors", struct.pack("<Q", len(under)) + under + b"\0" * 4)
 
 
 def idx(dims, values):
@@ -117,6 +154,7 @@ if __name__ == "__main__":
     scenario_seeds()
     override_seeds()
     safetensors_seeds()
+    image_header_seeds()
     idx_seeds()
     cifar_seeds()
     kitti_seeds()

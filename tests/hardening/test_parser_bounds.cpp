@@ -126,7 +126,10 @@ TEST(SafetensorsBounds, AHeaderLengthBeyondTheLimitIsRefusedBeforeReading) {
   const std::uint64_t huge = std::uint64_t{1} << 62;
   std::memcpy(bytes.data(), &huge, 8);
   const std::string error = runtime_error_of([&] { mite::nn::parse_safetensors(bytes, "huge.safetensors"); });
-  EXPECT_NE(error.find("huge.safetensors: byte 0: header length 4611686018427387904 exceeds the limit"), std::string::npos) << error;
+  // The limit, not the 8 bytes read as a number: a file that is not safetensors (/etc/passwd)
+  // must not have its first bytes echoed (issue 20).
+  EXPECT_NE(error.find("huge.safetensors: byte 0: header length exceeds the limit of 16777216 bytes"), std::string::npos) << error;
+  EXPECT_EQ(error.find("4611686018427387904"), std::string::npos) << error;
 }
 
 TEST(SafetensorsBounds, AShapeWhoseProductOverflowsIsRefusedNotAllocated) {
@@ -181,7 +184,8 @@ TEST(KittiBounds, NonFiniteAndOutOfRangeNumbersAreRefusedWithTheirLine) {
   for (const std::string bad : {"nan", "inf", "-inf", "1e999", "0x10", "1,5"}) {
     const std::string path = write_file("poses.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 " + bad + " 0 1 0 0 0 0 1 0\n");
     const std::string error = runtime_error_of([&] { mite::navigate::read_kitti_poses(path); });
-    EXPECT_NE(error.find(path + ":2: not a finite number: '" + bad + "'"), std::string::npos) << bad << ": " << error;
+    // The line and field, not the text (a file named by a scenario may be anything).
+    EXPECT_NE(error.find(path + ":2: field 4 is not a finite number"), std::string::npos) << bad << ": " << error;
   }
 }
 

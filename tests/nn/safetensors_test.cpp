@@ -191,7 +191,7 @@ TEST(Safetensors, MissingFileIsNamed) {
     read_safetensors("/nonexistent/w.safetensors");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/w.safetensors: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/w.safetensors: no such file"), std::string::npos);
   }
 }
 
