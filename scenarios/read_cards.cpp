@@ -10,7 +10,7 @@
 #include "autonomy/classify/train_job.hpp"
 #include "autonomy/nn/safetensors.hpp"
 #include "render/image.hpp"
-#include "render/image_header.hpp"
+#include "scenarios/read_render.hpp"
 
 namespace mite::scenarios {
 namespace {
@@ -81,8 +81,7 @@ std::vector<CardConfig> read_cards(ArrayReader cards, InputFiles& files, Problem
       problems.add(image.path(), "expected either {\"index\"} (a dataset test image) or {\"file\"} (a PNG)");
     } else if (from_file) {
       try {
-        const auto bytes = files.read(image.path() + "/file", file, render::ImageLimits{}.max_file_bytes);
-        c.image = std::make_shared<const render::Image>(render::decode_image(bytes, files.resolve(file), 1));
+        c.image = read_image_input(files, image.path() + "/file", file);
       } catch (const std::exception& e) {
         problems.add(image.path() + "/file", e.what());
       }

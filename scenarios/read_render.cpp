@@ -5,12 +5,24 @@
 
 #include "render/image.hpp"
 #include "render/image_header.hpp"
+#include "sim/bounded_file.hpp"
 
 #include "scenarios/read_robots.hpp"
 
 namespace mite::scenarios {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+}
+
+std::shared_ptr<const render::Image> read_image_input(InputFiles& files, const std::string& key, const std::string& file) {
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = files.read(key, file, render::ImageLimits{}.max_file_bytes);
+  } catch (const sim::BadInputFile& e) {
+    throw sim::BadInputFile(std::string("image file ") + e.what());
+  }
+  // The header is checked before anything is decoded (render/image_header.hpp).
+  return std::make_shared<const render::Image>(render::decode_image(bytes, files.resolve(file), 1));
 }
 
 AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallback, InputFiles& files,
@@ -23,10 +35,8 @@ AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallbac
     if (file.empty()) {
       problems.add(o.path() + "/texture_file", "missing: texture \"file\" needs a texture_file (a PNG)");
     } else {
-      const std::string key = o.path() + "/texture_file";
-      try {  // the header is checked before anything is decoded (render/image_header.hpp)
-        const auto bytes = files.read(key, file, render::ImageLimits{}.max_file_bytes);
-        a.image = std::make_shared<const render::Image>(render::decode_image(bytes, files.resolve(file), 1));
+      try {
+        a.image = read_image_input(files, o.path() + "/texture_file", file);
       } catch (const std::exception& e) {
         problems.add(o.path() + "/texture_file", e.what());
       }

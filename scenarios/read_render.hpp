@@ -8,6 +8,10 @@
 namespace mite::scenarios {
 
 // `files` resolves a texture_file (against the scenario file's folder) and records it.
+// The PNG named at `key`: read bounded and recorded by `files`, its header checked before it is
+// decoded. Throws sim::BadInputFile ("image file ...").
+std::shared_ptr<const render::Image> read_image_input(InputFiles& files, const std::string& key, const std::string& file);
+
 AppearanceConfig read_appearance(ObjectReader appearance, const AppearanceConfig& fallback, InputFiles& files,
                                  Problems& problems);
 // `mount_fallback` is the robot kind's default camera position (robots/devices.hpp).

@@ -27,7 +27,15 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json parse_config(const std::string& path) {
-  json doc = parse_input_json(read_input_file(path, "training config"), path);
+  json doc;
+  try {
+    doc = parse_input_json(read_input_file(path, "training config"), path);
+  } catch (const InputError& e) {  // a duplicate key or an underflow is named by its pointer: add the file
+    std::vector<std::string> problems;
+    for (const auto& p : e.problems())
+      problems.push_back(p.rfind("/", 0) == 0 && p.rfind(path, 0) != 0 ? path + ": " + p : p);
+    throw InputError(problems);
+  }
   if (!doc.is_object()) throw InputError({path + ": expected a JSON object at the top level"});
   return doc;
 }

@@ -121,7 +121,7 @@ TEST(BoundedRead, EveryCommandRefusesDevZeroQuicklyWithExitTwo) {
       {{MITE_BINARY, "validate", "/dev/urandom"}, "/dev/urandom: exceeds the limit of 16777216 bytes"},
       {{MITE_BINARY, "sweep", dir + "/sweep.json", "--out", dir + "/sweep_out"}, "/dev/zero: exceeds the limit of 16777216 bytes"},
       {{MITE_BINARY, "validate", dir + "/mask.json"}, "/robots/0/tasks/0/slipd_mask: /dev/zero: exceeds the limit of 1048576 bytes"},
-      {{MITE_BINARY, "validate", dir + "/texture.json"}, "/world/ground/appearance/texture_file: /dev/zero: exceeds the limit of 67108864 bytes"},
+      {{MITE_BINARY, "validate", dir + "/texture.json"}, "/world/ground/appearance/texture_file: image file /dev/zero: exceeds the limit of 67108864 bytes"},
       // Refused by its first 8 bytes (an empty header), not read on to the 2 GiB weights limit.
       {{MITE_BINARY, "validate", dir + "/weights.json"}, "/robots/0/tasks/0/weights: /dev/zero: byte 8: header is not valid JSON"},
       {{MITE_BINARY, "eval", "/dev/zero", "--limit", "1"}, "/dev/zero: byte 8: header is not valid JSON"},

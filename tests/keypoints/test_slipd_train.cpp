@@ -23,12 +23,14 @@ namespace {
 const std::string kScenario = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/visual_odometry.json";
 
 // A small config: 9 views over the first 3 s, 250 pixels a pair, short training.
-std::string write_config(const std::string& dir, const std::string& output, const std::string& extra = "") {
+// `evaluation` replaces the /evaluation object (a key twice in one object is refused).
+std::string write_config(const std::string& dir, const std::string& output, const std::string& extra = "",
+                         const std::string& evaluation = R"({"random_masks": 6})") {
   const std::string path = dir + "/slipd.json";
   std::ofstream(path) << R"({"kind": "slipd", "scenario": ")" << kScenario << R"(", "output": ")" << output << R"(",
     "views": {"frames": 9, "pair_gap": 1, "end_s": 3.0, "points_per_pair": 250},
     "training": {"epochs": 12, "finetune_epochs": 6, "seed": 3},
-    "evaluation": {"random_masks": 6},
+    "evaluation": )" << evaluation << R"(,
     "progress": false)" << extra << "}\n";
   return path;
 }
@@ -103,15 +105,17 @@ TEST(SlipdTrain, BadConfigsAreRefusedByJsonPathWithExitTwoAndNothingWritten) {
   struct Case {
     std::string extra;
     std::string expected;
+    std::string evaluation = R"({"random_masks": 6})";
   };
   const std::vector<Case> cases = {
       {R"(, "trainig": {})", "/trainig: unknown key"},
-      {R"(, "evaluation": {"keep": 0})", "/evaluation/keep: expected an integer in [1, 100000]"},
+      {"", "/evaluation/keep: expected an integer in [1, 100000]", R"({"random_masks": 6, "keep": 0})"},
+      {R"(, "progress": true)", "/progress: duplicate key"},
       {R"(, "correspondences": {"relative_depth_tolerance": -1})", "/correspondences/relative_depth_tolerance"},
       {R"(, "robot": "nobody")", "/robot: the scenario has no robot \"nobody\""},
   };
   for (const auto& c : cases) {
-    const std::string path = write_config(dir, output, c.extra);
+    const std::string path = write_config(dir, output, c.extra, c.evaluation);
     const auto r = mite::testing::run_process({MITE_BINARY, "train", path});
     EXPECT_EQ(r.exit_code, 2) << c.extra << "\n" << r.err;
     EXPECT_NE(r.err.find(path), std::string::npos) << r.err;

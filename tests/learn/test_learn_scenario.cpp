@@ -58,8 +58,8 @@ TEST(LearnScenario, SubsetLargerThanTheDataIsRefused) {
 }
 
 TEST(LearnScenario, EveryProblemIsReportedAtOnce) {
-  const auto p = problems_of(testing::short_learn_scenario(R"(, "iterations": 0, "bogus": 1)"),
-                             {"/learn/model/kind=tree", "/learn/control_interval_s=0.0007", "/robots/0/battery/capacity_j=-1"});
+  const auto p = problems_of(testing::short_learn_scenario(R"(, "bogus": 1)"),
+                             {"/learn/iterations=0", "/learn/model/kind=tree", "/learn/control_interval_s=0.0007", "/robots/0/battery/capacity_j=-1"});
   EXPECT_TRUE(has_problem(p, "/learn/iterations: expected an integer in [1, 1000], got 0")) << ::testing::PrintToString(p);
   EXPECT_TRUE(has_problem(p, "/learn/bogus")) << ::testing::PrintToString(p);
   EXPECT_TRUE(has_problem(p, "/learn/model/kind")) << ::testing::PrintToString(p);

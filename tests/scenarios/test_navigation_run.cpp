@@ -216,7 +216,8 @@ TEST(NavigationRun, WrongSizeMaskAndBadKittiSwitchAreRefusedAndNothingIsWritten)
   auto r = mite::testing::run_process({MITE_BINARY, "run", kExample, "--out", out_dir, "--set", "/robots/0/tasks/0/detector=\"slipd\"",
                                        "--set", "/robots/0/tasks/0/slipd_mask=\"" + mask + "\""});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("/robots/0/tasks/0/slipd_mask: " + mask), std::string::npos) << r.err;
+  // Named by its resolved path (docs/SCENARIOS.md, "Files a scenario names").
+  EXPECT_NE(r.err.find("/robots/0/tasks/0/slipd_mask: " + std::filesystem::canonical(mask).string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("wrong mask size: expected 49 weights"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out_dir));
   r = mite::testing::run_process({MITE_BINARY, "run", kExample, "--out", out_dir, "--set", "/outputs/kitti=\"yes\""});

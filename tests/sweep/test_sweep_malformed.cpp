@@ -156,7 +156,7 @@ TEST(MalformedSweepCorpus, EveryCaseIsRefusedWithItsPathAndWritesNothing) {
 }
 
 TEST(MalformedSweepCorpus, ADirectoryIsNotASweepFile) {
-  expect_refused(kCorpus, {kCorpus + ": is a directory, expected a sweep JSON file"}, "the corpus directory");
+  expect_refused(kCorpus, {kCorpus + ": is a directory, not a file"}, "the corpus directory");
 }
 
 }  // namespace
