@@ -8,8 +8,9 @@
 
 #include "autonomy/classify/datasets.hpp"
 #include "autonomy/classify/train_job.hpp"
+#include "autonomy/nn/safetensors.hpp"
 #include "render/image.hpp"
-#include "scenarios/input_paths.hpp"
+#include "scenarios/read_render.hpp"
 
 namespace mite::scenarios {
 namespace {
@@ -57,7 +58,7 @@ render::Image dataset_image(const classify::ImageDataset& d, std::int64_t index)
 
 }  // namespace
 
-std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_dir, Problems& problems) {
+std::vector<CardConfig> read_cards(ArrayReader cards, InputFiles& files, Problems& problems) {
   std::vector<CardConfig> out;
   for (std::size_t i = 0; i < cards.size(); ++i) {
     ObjectReader o = cards.object(i);
@@ -79,12 +80,11 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
     if (from_file == (index >= 0)) {
       problems.add(image.path(), "expected either {\"index\"} (a dataset test image) or {\"file\"} (a PNG)");
     } else if (from_file) {
-      const std::string path = resolve_input_path(base_dir, file);
-      if (input_file_exists(problems, image.path() + "/file", file, path)) try {
-          c.image = std::make_shared<const render::Image>(render::read_image(path, 1));
-        } catch (const std::exception& e) {
-          problems.add(image.path() + "/file", e.what());
-        }
+      try {
+        c.image = read_image_input(files, image.path() + "/file", file);
+      } catch (const std::exception& e) {
+        problems.add(image.path() + "/file", e.what());
+      }
       if (label < 0) problems.add(o.path() + "/label", "missing: a card with an image file needs its true label");
       c.label = static_cast<int>(label);
     } else {
@@ -108,22 +108,24 @@ std::vector<CardConfig> read_cards(ArrayReader cards, const std::string& base_di
   return out;
 }
 
-ClassifyConfig read_classify(ObjectReader& t, const std::string& base_dir, LoadedClassifiers& loaded,
+ClassifyConfig read_classify(ObjectReader& t, InputFiles& files, LoadedClassifiers& loaded,
                              Problems& problems) {
   ClassifyConfig c;
-  const std::string weights = t.string("weights", "");
-  c.weights_path = resolve_input_path(base_dir, weights);
+  const std::string key = t.path() + "/weights";
+  const std::string named = t.string("weights", "");
+  c.weights_path = files.resolve(named);
   if (!t.has("weights")) {
     problems.add(t.path() + "/weights", "missing: the classify task needs trained weights (weights.safetensors from mite train)");
-  } else if (!input_file_exists(problems, t.path() + "/weights", weights, c.weights_path)) {
-    // reported with the path it resolved to
   } else if (const auto refused = loaded.refused.find(c.weights_path); refused != loaded.refused.end()) {
     problems.add(t.path() + "/weights", refused->second);
   } else if (const auto known = loaded.by_path.find(c.weights_path); known != loaded.by_path.end()) {
     c.classifier = known->second;
+    files.record_again(key, named);
   } else {
     try {  // refused now, not in the middle of the run
-      c.classifier = std::make_shared<classify::Classifier>(classify::load_classifier(c.weights_path));
+      const auto bytes = files.read(key, named, [](const std::string& path) { return nn::read_safetensors_bytes(path); });
+      c.classifier = std::make_shared<classify::Classifier>(
+          classify::load_classifier(nn::parse_safetensors(bytes, c.weights_path), c.weights_path));
       loaded.by_path.emplace(c.weights_path, c.classifier);
     } catch (const std::exception& e) {
       loaded.refused.emplace(c.weights_path, e.what());

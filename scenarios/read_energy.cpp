@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "autonomy/navigate/slipd_mask_io.hpp"
-#include "scenarios/input_paths.hpp"
 #include "scenarios/output_files.hpp"
 #include "scenarios/read_cards.hpp"
 
@@ -68,7 +67,7 @@ energy::ProcessorParams read_processor(ObjectReader o, const energy::ProcessorPa
   return p;
 }
 
-std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, const std::string& base_dir,
+std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, InputFiles& files,
                                    LoadedClassifiers& loaded, Problems& problems) {
   std::vector<TaskConfig> out;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
@@ -80,9 +79,9 @@ std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<Camera
     if (c.kind != "workload" && !camera)
       problems.add(t.path() + "/kind", c.kind + " needs a camera on the robot (/robots/N/camera)");
     if (c.kind == "visual_odometry") {
-      c.visual_odometry = read_visual_odometry(t, camera, base_dir, problems);
+      c.visual_odometry = read_visual_odometry(t, camera, files, problems);
     } else if (c.kind == "classify") {
-      c.classify = read_classify(t, base_dir, loaded, problems);
+      c.classify = read_classify(t, files, loaded, problems);
     } else {
       c.period = sim::from_seconds(t.required_number("period_s", Range::left_open(1e-6, 1e6)));
       c.phase = sim::from_seconds(t.number("phase_s", 0.0, Range::closed(0.0, 1e6)));
@@ -110,7 +109,7 @@ std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<Camera
   return out;
 }
 
-VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<CameraSetup>& camera, const std::string& base_dir,
+VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<CameraSetup>& camera, InputFiles& files,
                                           Problems& problems) {
   const std::size_t before = problems.messages.size();
   VisualOdometryConfig vo;
@@ -137,12 +136,13 @@ VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<C
     if (mask.empty()) {
       problems.add(t.path() + "/slipd_mask", "missing: the slipd detector needs a mask file (mite train writes one)");
     } else {
-      const std::string path = resolve_input_path(base_dir, mask);
-      if (input_file_exists(problems, t.path() + "/slipd_mask", mask, path)) try {
-          p.detector.slipd_mask = navigate::load_slipd_mask(path);
-        } catch (const std::exception& e) {
-          problems.add(t.path() + "/slipd_mask", e.what());
-        }
+      try {
+        const auto bytes = files.read(t.path() + "/slipd_mask", mask, navigate::kMaxSlipdMaskBytes);
+        p.detector.slipd_mask =
+            navigate::parse_slipd_mask(std::string(bytes.begin(), bytes.end()), files.resolve(mask));
+      } catch (const std::exception& e) {
+        problems.add(t.path() + "/slipd_mask", e.what());
+      }
     }
   }
   p.min_tracked = static_cast<std::size_t>(t.integer("min_tracked", 0, 0, 1'000'000));

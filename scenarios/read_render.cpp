@@ -4,8 +4,9 @@
 #include <filesystem>
 
 #include "render/image.hpp"
+#include "render/image_header.hpp"
+#include "sim/bounded_file.hpp"
 
-#include "scenarios/input_paths.hpp"
 #include "scenarios/read_robots.hpp"
 
 namespace mite::scenarios {
@@ -13,7 +14,18 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 }
 
-AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallback, const std::string& base_dir,
+std::shared_ptr<const render::Image> read_image_input(InputFiles& files, const std::string& key, const std::string& file) {
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = files.read(key, file, render::ImageLimits{}.max_file_bytes);
+  } catch (const sim::BadInputFile& e) {
+    throw sim::BadInputFile(std::string("image file ") + e.what());
+  }
+  // The header is checked before anything is decoded (render/image_header.hpp).
+  return std::make_shared<const render::Image>(render::decode_image(bytes, files.resolve(file), 1));
+}
+
+AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallback, InputFiles& files,
                                  Problems& problems) {
   AppearanceConfig a;
   a.texture = o.choice("texture", fallback.texture, {"value_noise", "random_tiles", "checker", "stripes", "none", "file"});
@@ -23,12 +35,11 @@ AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallbac
     if (file.empty()) {
       problems.add(o.path() + "/texture_file", "missing: texture \"file\" needs a texture_file (a PNG)");
     } else {
-      const std::string path = resolve_input_path(base_dir, file);
-      if (input_file_exists(problems, o.path() + "/texture_file", file, path)) try {
-          a.image = std::make_shared<const render::Image>(render::read_image(path, 1));
-        } catch (const std::exception& e) {
-          problems.add(o.path() + "/texture_file", e.what());
-        }
+      try {
+        a.image = read_image_input(files, o.path() + "/texture_file", file);
+      } catch (const std::exception& e) {
+        problems.add(o.path() + "/texture_file", e.what());
+      }
     }
   }
   a.texture_period_m = o.number("texture_period_m", fallback.texture_period_m, Range::left_open(0.0, 1e3));
