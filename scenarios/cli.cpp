@@ -13,6 +13,7 @@
 #include <opencv2/core/utils/logger.hpp>
 
 #include "autonomy/classify/model_table.hpp"
+#include "autonomy/classify/array_eval.hpp"
 #include "autonomy/classify/train_job.hpp"
 #include "mite/build_info.hpp"
 #include "scenarios/command.hpp"
@@ -224,6 +225,10 @@ int run_cli(int argc, char** argv) {
   eval->add_option("--limit", eval_limit, "Evaluate only the first N test images")->check(CLI::NonNegativeNumber);
   eval->add_flag("--int8", eval_int8, "Also quantise to int8 (calibrated on 512 training images) and report both accuracies");
   eval->add_flag("--json", eval_json, "Print JSON");
+  std::string eval_input;
+  eval->add_option("--input", eval_input,
+                   "Instead of a dataset's accuracy, the logits and argmax of every image in a float32 .npy array "
+                   "(N, C, H, W), preprocessed only as the weights' metadata says (docs/MODELS.md)");
 
   try {
     app.parse(argc, argv);
@@ -281,6 +286,11 @@ int run_cli(int argc, char** argv) {
       dataset.test_limit = eval_limit;
       nlohmann::json result;
       try {
+        if (!eval_input.empty()) {
+          result = classify::evaluate_array(eval_weights, eval_input);
+          std::printf("%s", eval_json ? (result.dump(2) + "\n").c_str() : classify::array_evaluation_text(result).c_str());
+          return kExitOk;
+        }
         result = eval_int8 ? classify::evaluate_int8(eval_weights, dataset) : classify::evaluate_classifier(eval_weights, dataset);
       } catch (const std::invalid_argument& e) {
         throw InputError({e.what()});

@@ -6,5 +6,6 @@ add_library(mite_classify
   trainer.cpp
   train_job.cpp
   frame_classifier.cpp
+  array_eval.cpp
 )
 target_link_libraries(mite_classify PUBLIC mite_nn nlohmann_json::nlohmann_json ZLIB::ZLIB)

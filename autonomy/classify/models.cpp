@@ -1,6 +1,7 @@
 #include "autonomy/classify/models.hpp"
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -36,22 +37,29 @@ struct Bottleneck {
   std::int64_t stride;
 };
 
-// The reference InvertedResidual: body "conv"; SE after the depthwise BN; an Identity keeps the
-// SE slot's index when the block has none, so state names match the PyTorch module indices.
-LayerPtr inverted_residual(std::int64_t in, std::int64_t hidden, std::int64_t out, const Bottleneck& b) {
+// The reference InvertedResidual: body "conv"; SE after the depthwise BN and before the
+// nonlinearity (in both block kinds); an Identity keeps the SE slot's index when the block has
+// none, so state names match the PyTorch module indices. The authors' MicroBotNet code wraps a
+// residual block's projection BN as `Sequential(OrderedDict(lastBN=...))`, so its names gain a
+// ".lastBN" (the child's name carries it, keeping the BN the conv's sibling for folding).
+LayerPtr inverted_residual(std::int64_t in, std::int64_t hidden, std::int64_t out, const Bottleneck& b,
+                           bool residual_bn_is_last_bn) {
   auto body = std::make_unique<Sequential>();
   auto se = [&]() -> LayerPtr {
     if (b.se) return std::make_unique<nn::SqueezeExcite>(hidden, hidden / 4);
     return std::make_unique<nn::Identity>();
   };
   if (in == hidden) {
-    body->add(conv(hidden, hidden, b.kernel, b.stride, hidden)).add(bn(hidden)).add(act(b.nl)).add(se());
+    body->add(conv(hidden, hidden, b.kernel, b.stride, hidden)).add(bn(hidden)).add(se()).add(act(b.nl));
   } else {
     body->add(conv(in, hidden, 1, 1)).add(bn(hidden)).add(act(b.nl));
     body->add(conv(hidden, hidden, b.kernel, b.stride, hidden)).add(bn(hidden)).add(se()).add(act(b.nl));
   }
-  body->add(conv(hidden, out, 1, 1)).add(bn(out));
-  return std::make_unique<nn::Residual>("conv", std::move(body), b.stride == 1 && in == out);
+  body->add(conv(hidden, out, 1, 1));
+  const bool shortcut = b.stride == 1 && in == out;
+  const std::string last_bn_index = std::to_string(body->size());
+  body->add(shortcut && residual_bn_is_last_bn ? last_bn_index + ".lastBN" : last_bn_index, bn(out));
+  return std::make_unique<nn::Residual>("conv", std::move(body), shortcut);
 }
 
 double default_dropout(const ModelSpec& spec) {
@@ -62,7 +70,7 @@ double default_dropout(const ModelSpec& spec) {
 // MicroBotNet and MobileNetV3-Small share blocks, last stage and head; they differ in the stem
 // stride and the block list.
 std::unique_ptr<Sequential> build_v3_family(const ModelSpec& spec, std::int64_t stem_stride,
-                                            const std::vector<Bottleneck>& blocks) {
+                                            const std::vector<Bottleneck>& blocks, bool residual_bn_is_last_bn) {
   const double a = spec.width;
   auto features = std::make_unique<Sequential>();
   std::int64_t channels = div8(16 * a);
@@ -71,7 +79,7 @@ std::unique_ptr<Sequential> build_v3_family(const ModelSpec& spec, std::int64_t 
   for (const Bottleneck& b : blocks) {
     const std::int64_t out = div8(b.out * a);
     expanded = div8(b.expansion * a);
-    features->add(inverted_residual(channels, expanded, out, b));
+    features->add(inverted_residual(channels, expanded, out, b, residual_bn_is_last_bn));
     channels = out;
   }
   // The reference code scales the last-stage width twice (exp_size is already scaled).
@@ -94,7 +102,7 @@ std::unique_ptr<Sequential> build_microbotnet(const ModelSpec& spec) {
   std::vector<Bottleneck> blocks{{3, 72, 24, false, re, 2},  {5, 96, 40, true, hs, 2},  {5, 240, 40, true, hs, 1},
                                  {5, 120, 48, true, hs, 1},  {5, 144, 48, true, hs, 1}, {5, 288, 96, true, hs, 2}};
   for (int i = 0; i < 4; ++i) blocks.push_back({5, 576, 96, true, hs, 1});
-  return build_v3_family(spec, 2, blocks);
+  return build_v3_family(spec, 2, blocks, /*residual_bn_is_last_bn=*/true);
 }
 
 std::unique_ptr<Sequential> build_mobilenet_v3_small(const ModelSpec& spec) {
@@ -103,49 +111,55 @@ std::unique_ptr<Sequential> build_mobilenet_v3_small(const ModelSpec& spec) {
       {3, 16, 16, true, re, 1},  {3, 72, 24, false, re, 2}, {3, 88, 24, false, re, 1}, {5, 96, 40, true, hs, 2},
       {5, 240, 40, true, hs, 1}, {5, 240, 40, true, hs, 1}, {5, 120, 48, true, hs, 1}, {5, 144, 48, true, hs, 1},
       {5, 288, 96, true, hs, 2}, {5, 576, 96, true, hs, 1}, {5, 576, 96, true, hs, 1}};
-  return build_v3_family(spec, 1, blocks);
+  return build_v3_family(spec, 1, blocks, /*residual_bn_is_last_bn=*/false);
 }
 
-// MobileNet V1 and FD-MobileNet: depthwise-separable blocks with plain int() widths.
+// MobileNet V1 and FD-MobileNet: depthwise-separable blocks with plain int() widths. State names
+// are those of the CIFAR MobileNet of kuangliu/pytorch-cifar (models/mobilenet.py): conv1, bn1,
+// layers.N.{conv1,bn1,conv2,bn2}, linear (docs/MODELS.md).
 std::unique_ptr<Sequential> build_separable(const ModelSpec& spec,
                                             const std::vector<std::pair<std::int64_t, std::int64_t>>& blocks) {
   const double a = spec.width;
-  auto features = std::make_unique<Sequential>();
+  auto model = std::make_unique<Sequential>();
   std::int64_t channels = static_cast<std::int64_t>(32 * a);
-  features->add(conv_bn_act(spec.input_channels, channels, 3, 1, Activation::relu));
+  model->add("conv1", conv(spec.input_channels, channels, 3, 1)).add("bn1", bn(channels));
+  model->add("relu", act(Activation::relu));
+  auto layers = std::make_unique<Sequential>();
   for (const auto& [c, stride] : blocks) {
     const std::int64_t out = static_cast<std::int64_t>(static_cast<double>(c) * a);
     auto block = std::make_unique<Sequential>();
-    block->add(conv(channels, channels, 3, stride, channels)).add(bn(channels)).add(act(Activation::relu));
-    block->add(conv(channels, out, 1, 1)).add(bn(out)).add(act(Activation::relu));
-    features->add(std::move(block));
+    block->add("conv1", conv(channels, channels, 3, stride, channels)).add("bn1", bn(channels));
+    block->add("relu1", act(Activation::relu));
+    block->add("conv2", conv(channels, out, 1, 1)).add("bn2", bn(out)).add("relu2", act(Activation::relu));
+    layers->add(std::move(block));
     channels = out;
   }
-  const nn::Shape final_map = features->output_shape(input_shape(spec));
+  model->add("layers", std::move(layers));
+  const nn::Shape final_map = model->output_shape(input_shape(spec));
   // The CIFAR reference pools its final 2x2 map with F.avg_pool2d (invisible to THOP, so the
   // published counts omit it); other input sizes get the window that covers the whole map.
-  features->add(std::make_unique<nn::AvgPool2d>(nn::PoolParams{final_map[2], final_map[2], false}, false));
-  auto classifier = std::make_unique<Sequential>();
-  classifier->add(std::make_unique<nn::Linear>(channels, spec.classes, true));
-  auto model = std::make_unique<Sequential>();
-  model->add("features", std::move(features)).add("classifier", std::move(classifier));
+  model->add("avg_pool2d", std::make_unique<nn::AvgPool2d>(nn::PoolParams{final_map[2], final_map[2], false}, false));
+  model->add("linear", std::make_unique<nn::Linear>(channels, spec.classes, true));
   return model;
 }
 
 // Pre-activation Fire: squeeze = conv1x1(relu(bn(x))); expand = [conv1x1, conv3x3] of relu(bn(squeeze)).
+// Names as the paper's CIFAR SqueezeNet (the TTQ repository's vanilla_squeezenet/squeezenet.py):
+// features.N.{squeeze_bn, squeeze, expand1x1_bn, expand1x1, expand3x3_bn, expand3x3}; the
+// containers here are unnamed so they add nothing to the names.
 LayerPtr fire(std::int64_t in, std::int64_t squeeze, std::int64_t expand, bool residual) {
-  auto pre_act_conv = [](std::int64_t cin, std::int64_t cout, std::int64_t kernel) {
+  auto pre_act_conv = [](const std::string& name, std::int64_t cin, std::int64_t cout, std::int64_t kernel) {
     auto s = std::make_unique<Sequential>();
-    s->add(bn(cin)).add(act(Activation::relu)).add(conv(cin, cout, kernel, 1));
+    s->add(name + "_bn", bn(cin)).add(name + "_activation", act(Activation::relu)).add(name, conv(cin, cout, kernel, 1));
     return s;
   };
   auto expand_branches = std::make_unique<nn::Concat>();
-  expand_branches->add("0", pre_act_conv(squeeze, expand, 1));
-  expand_branches->add("1", pre_act_conv(squeeze, expand, 3));
+  expand_branches->add("", pre_act_conv("expand1x1", squeeze, expand, 1));
+  expand_branches->add("", pre_act_conv("expand3x3", squeeze, expand, 3));
   auto body = std::make_unique<Sequential>();
-  body->add("squeeze", pre_act_conv(in, squeeze, 1));
-  body->add("expand", std::move(expand_branches));
-  return std::make_unique<nn::Residual>("fire", std::move(body), residual);
+  body->add("", pre_act_conv("squeeze", in, squeeze, 1));
+  body->add("", std::move(expand_branches));
+  return std::make_unique<nn::Residual>("", std::move(body), residual);
 }
 
 std::unique_ptr<Sequential> build_squeezenet(const ModelSpec& spec) {
@@ -237,6 +251,20 @@ std::unique_ptr<Sequential> build_initialised_model(const ModelSpec& spec, std::
   model->initialise(random);
   model->seed_streams(seed, "classify");
   return model;
+}
+
+nn::SafetensorsFile with_legacy_names_updated(nn::Layer& model, nn::SafetensorsFile file) {
+  static const std::string marker = ".lastBN.";
+  std::set<std::string> in_file;
+  for (const nn::NamedTensor& t : file.tensors) in_file.insert(t.name);
+  for (const nn::StateEntry& e : nn::state_of(model)) {
+    const std::size_t at = e.name.find(marker);
+    if (at == std::string::npos || in_file.count(e.name)) continue;
+    const std::string legacy = e.name.substr(0, at) + e.name.substr(at + marker.size() - 1);
+    for (nn::NamedTensor& t : file.tensors)
+      if (t.name == legacy) t.name = e.name;
+  }
+  return file;
 }
 
 std::string thop_double_counted_layer(const ModelSpec& spec) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "autonomy/nn/layers.hpp"
+#include "autonomy/nn/safetensors.hpp"
 
 namespace mite::classify {
 
@@ -39,6 +40,12 @@ std::unique_ptr<nn::Sequential> build_model(const ModelSpec& spec);
 // Builds and draws initial weights from the stream ("classify/init/<family>") under `seed`,
 // and seeds the dropout streams.
 std::unique_ptr<nn::Sequential> build_initialised_model(const ModelSpec& spec, std::uint64_t seed);
+
+// Weight files mite wrote before the authors' `lastBN` names were adopted (2026-12-21) name a
+// MicroBotNet residual block's projection BN `features.N.conv.8.*`: returns `file` with each such
+// tensor renamed to the model's `features.N.conv.8.lastBN.*`, where the model has that name and
+// the file does not. Every other name is left alone, so loading stays strict.
+nn::SafetensorsFile with_legacy_names_updated(nn::Layer& model, nn::SafetensorsFile file);
 
 // The one module THOP 2020 counted twice, if any (SqueezeNet's head pool was registered under
 // two names): its name in the counts, so the published figure can be reproduced from ours.

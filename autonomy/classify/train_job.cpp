@@ -299,7 +299,7 @@ Classifier load_classifier(const std::string& weights_path) {
     throw std::invalid_argument(weights_path + ": malformed mite metadata: " + e.what());
   }
   c.model = build_model(c.spec);
-  nn::load_state(*c.model, file, weights_path);
+  nn::load_state(*c.model, with_legacy_names_updated(*c.model, file), weights_path);
   for (const auto& [key, value] : file.metadata) c.metadata[key] = value;
   if (file.metadata.count("mite.dataset_image_size")) {
     try {

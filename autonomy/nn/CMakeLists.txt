@@ -13,6 +13,7 @@ add_library(mite_nn
   layers.cpp
   op_counts.cpp
   safetensors.cpp
+  npy.cpp
   file_io.cpp
   loss.cpp
   optim.cpp

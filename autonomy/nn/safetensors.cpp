@@ -222,6 +222,9 @@ void load_state(Layer& model, const SafetensorsFile& file, const std::string& so
   for (const StateEntry& e : entries) {
     expected.insert(e.name);
     const NamedTensor* t = file.find(e.name);
+    // PyTorch treats BatchNorm's num_batches_tracked as optional (many exported state dicts
+    // drop it, and it does not affect the outputs): absent, the model keeps its own count.
+    if (!t && e.counter) continue;
     if (!t) {
       problems += "\n  missing " + e.name;
       continue;
@@ -237,6 +240,7 @@ void load_state(Layer& model, const SafetensorsFile& file, const std::string& so
   if (!problems.empty()) throw std::runtime_error(source + ": state does not match the model:" + problems);
   for (StateEntry& e : entries) {
     const NamedTensor* t = file.find(e.name);
+    if (!t) continue;  // an absent counter (see above)
     if (e.counter) {
       *e.counter = t->i64[0];
     } else {

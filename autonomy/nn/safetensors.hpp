@@ -45,7 +45,9 @@ void write_safetensors(const std::string& path, const SafetensorsFile& file);
 // The model's state (parameters, BN buffers, counters) as named tensors, in state order.
 SafetensorsFile state_to_safetensors(Layer& model, std::map<std::string, std::string> metadata = {});
 // Copies every tensor into the model. Strict: the names must be exactly the model's, each with
-// the model's shape and dtype; otherwise throws naming every mismatch (and `source`).
+// the model's shape and dtype; otherwise throws naming every mismatch (and `source`). The one
+// exception: an absent integer counter (BatchNorm's num_batches_tracked) is allowed, as in
+// PyTorch, and leaves the model's count unchanged.
 void load_state(Layer& model, const SafetensorsFile& file, const std::string& source);
 
 void save_model(Layer& model, const std::string& path, std::map<std::string, std::string> metadata = {});

@@ -16,19 +16,7 @@ import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from microbotnet import MicroBotNet  # noqa: E402
-
-
-def read_safetensors(path):
-    raw = open(path, "rb").read()
-    n = struct.unpack("<Q", raw[:8])[0]
-    header = json.loads(raw[8:8 + n])
-    meta = header.pop("__metadata__", {})
-    out = {}
-    for name, v in header.items():
-        a, b = v["data_offsets"]
-        dt = {"F32": "<f4", "I64": "<i8"}[v["dtype"]]
-        out[name] = torch.from_numpy(np.frombuffer(raw[8 + n + a:8 + n + b], dtype=dt).reshape(v["shape"]).copy())
-    return out, meta
+from safetensors_io import read_safetensors, with_last_bn_names  # noqa: E402
 
 
 def read_idx(path):
@@ -52,7 +40,7 @@ def main():
     assert spec["family"] == "microbotnet"
     dropout = spec["dropout"] if spec.get("dropout", -1) >= 0 else 0.2
     model = MicroBotNet(spec["width"], spec["input_channels"], spec["classes"], dropout)
-    model.load_state_dict(state, strict=True)
+    model.load_state_dict(with_last_bn_names(state, model.state_dict().keys()), strict=True)
     model.eval()
     images = read_idx(os.path.join(args.dataset, "t10k-images-idx3-ubyte.gz"))
     labels = read_idx(os.path.join(args.dataset, "t10k-labels-idx1-ubyte.gz")).astype(np.int64)

@@ -9,8 +9,10 @@ else, the safetensors format is written here by hand. Deterministic: fixed seeds
 
 Files:
   microbotnet_x032_1ch.safetensors  state_dict of MicroBotNet x0.32, 1 input channel, 10 classes,
-                                    with non-trivial BN statistics; __metadata__ carries the
-                                    mite.model / mite.preprocess entries that
+                                    with non-trivial BN statistics, in the authors' layout
+                                    (lastBN), saved as the authors' code saves a checkpoint and
+                                    converted by convert_authors_checkpoint.py; __metadata__
+                                    carries the mite.model / mite.preprocess entries that
                                     classify::load_classifier (mite eval, a scenario's classify
                                     task) needs to rebuild the network
   microbotnet_x032_1ch.json         4 input images [4, 1, 32, 32] (float32 values) and PyTorch's
@@ -21,42 +23,54 @@ Files:
 import argparse
 import json
 import os
-import struct
 import sys
+import tempfile
 
 import numpy as np
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from convert_authors_checkpoint import convert  # noqa: E402
 from microbotnet import MicroBotNet, parameter_count  # noqa: E402
-
-DTYPES = {torch.float32: ("F32", "<f4"), torch.int64: ("I64", "<i8")}
-
-
-def write_safetensors(path, tensors, metadata):
-    """8-byte little-endian header length, JSON header, raw little-endian data (in key order)."""
-    header = {"__metadata__": metadata}
-    blobs = []
-    offset = 0
-    for name, t in tensors.items():
-        dtype, np_dtype = DTYPES[t.dtype]
-        raw = t.detach().cpu().contiguous().numpy().astype(np_dtype).tobytes()
-        header[name] = {"dtype": dtype, "shape": list(t.shape), "data_offsets": [offset, offset + len(raw)]}
-        blobs.append(raw)
-        offset += len(raw)
-    text = json.dumps(header, separators=(",", ":")).encode("utf-8")
-    text += b" " * ((8 - (8 + len(text)) % 8) % 8)  # data 8-byte aligned, as the reference writer
-    with open(path, "wb") as f:
-        f.write(struct.pack("<Q", len(text)))
-        f.write(text)
-        for raw in blobs:
-            f.write(raw)
+from safetensors_io import DTYPES  # noqa: E402
 
 
 def f32_list(t):
     # repr of a float32 is its shortest round-trip decimal; parsed as double and cast to float
     # it gives the same float32 bits.
     return [float(repr(v)) for v in t.detach().numpy().astype(np.float32).reshape(-1)]
+
+
+def make_nontrivial(model, channels, size, head=None):
+    """Non-trivial parameters where the reference initialisation is degenerate: BN gamma/beta
+    (1, 0), linears (N(0, 0.01), bias 0); BN running statistics from six training-mode forwards
+    on random batches, averaged, then jittered. Leaves the model in eval mode."""
+    with torch.no_grad():
+        for m in model.modules():
+            if isinstance(m, torch.nn.BatchNorm2d):
+                m.weight.uniform_(0.5, 1.5)
+                m.bias.normal_(0.0, 0.2)
+            elif isinstance(m, torch.nn.Linear):
+                m.weight.normal_(0.0, 1.0 / m.in_features ** 0.5)
+                if m.bias is not None:
+                    m.bias.normal_(0.0, 0.02)
+        # A wide head conv with fan-in scaling (fan-out leaves its output tiny and the logits
+        # close to the bias, whatever the input).
+        if head is not None:
+            head.weight.normal_(0.0, (2.0 / head.in_channels) ** 0.5)
+        # momentum None averages the batches, so eval-mode BN roughly normalises and activations
+        # do not die out through the depth; the jitter keeps them from being exactly the batches'.
+        bns = [m for m in model.modules() if isinstance(m, torch.nn.BatchNorm2d)]
+        for m in bns:
+            m.momentum = None
+        model.train()
+        for _ in range(6):
+            model(torch.randn(32, channels, size, size) * 1.5 + 0.3)
+        for m in bns:
+            m.momentum = 0.1
+            m.running_mean.add_(torch.randn_like(m.running_mean) * 0.05 * m.running_var.sqrt())
+            m.running_var.mul_(torch.empty_like(m.running_var).uniform_(0.8, 1.25))
+    model.eval()
 
 
 def main():
@@ -70,35 +84,7 @@ def main():
 
     width, channels, classes, size = 0.32, 1, 10, 32
     model = MicroBotNet(width, channels, classes)
-    # Non-trivial parameters where the reference initialisation is degenerate: BN gamma/beta
-    # (1, 0), the SE and classifier linears (N(0, 0.01), bias 0).
-    with torch.no_grad():
-        for name, m in model.named_modules():
-            if isinstance(m, torch.nn.BatchNorm2d):
-                m.weight.uniform_(0.5, 1.5)
-                m.bias.normal_(0.0, 0.2)
-            elif isinstance(m, torch.nn.Linear):
-                m.weight.normal_(0.0, 1.0 / m.in_features ** 0.5)
-                if m.bias is not None:
-                    m.bias.normal_(0.0, 0.02)
-        # The 1024-channel head conv with fan-in scaling (fan-out leaves its output tiny and the
-        # logits close to the bias, whatever the input).
-        head = model.features[13]
-        head.weight.normal_(0.0, (2.0 / head.in_channels) ** 0.5)
-        # Running statistics: six training-mode forwards on random batches, averaged
-        # (momentum None, so eval-mode BN roughly normalises and activations do not die out
-        # through the depth), then jittered so they are not exactly the batches' statistics.
-        bns = [m for m in model.modules() if isinstance(m, torch.nn.BatchNorm2d)]
-        for m in bns:
-            m.momentum = None
-        model.train()
-        for _ in range(6):
-            model(torch.randn(32, channels, size, size) * 1.5 + 0.3)
-        for m in bns:
-            m.momentum = 0.1
-            m.running_mean.add_(torch.randn_like(m.running_mean) * 0.05 * m.running_var.sqrt())
-            m.running_var.mul_(torch.empty_like(m.running_var).uniform_(0.8, 1.25))
-    model.eval()
+    make_nontrivial(model, channels, size, head=model.features[13])
     for m in model.modules():
         if isinstance(m, torch.nn.BatchNorm2d):
             assert int(m.num_batches_tracked) == 6
@@ -123,16 +109,16 @@ def main():
         model.float()
     f32_error = float((logits.double() - reference).abs().max())
 
-    state = model.state_dict()
+    # Saved as the authors' training code saves a checkpoint (DataParallel keys, "net"/"acc"/
+    # "epoch"), then converted by the shipped converter: the fixture is what a user gets.
     spec = {"family": "microbotnet", "width": width, "input_channels": channels, "input_size": size,
             "classes": classes, "dropout": 0.2}
     preprocess = {"pad_to": size, "mean": 0.2860, "std": 0.3530}
-    meta = {"mite.model": json.dumps(spec), "mite.preprocess": json.dumps(preprocess),
-            "mite.dataset_image_size": "28",
-            "pytorch.version": torch.__version__,
-            "pytorch.producer": "scripts/pytorch/export_fixture.py"}
     stem = os.path.join(args.out, "microbotnet_x032_1ch")
-    write_safetensors(stem + ".safetensors", state, meta)
+    with tempfile.TemporaryDirectory() as tmp:
+        pth = os.path.join(tmp, "checkpoint.pth")
+        torch.save({"net": {"module." + k: v for k, v in model.state_dict().items()}, "acc": 12.5, "epoch": 0}, pth)
+        convert(torch.load(pth, map_location="cpu"), stem + ".safetensors", spec, preprocess, 28)
 
     fixture = {
         "producer": "scripts/pytorch/export_fixture.py",

@@ -108,7 +108,9 @@ TEST(MicroBotNet, StateNamesFollowTheReferenceStateDict) {
   EXPECT_FALSE(has("features.1.conv.5.fc.0.weight"));  // block 1 has no SE
   EXPECT_TRUE(has("features.2.conv.5.fc.0.weight"));
   EXPECT_TRUE(has("features.2.conv.5.fc.2.weight"));
-  EXPECT_TRUE(has("features.10.conv.8.num_batches_tracked"));
+  EXPECT_TRUE(has("features.10.conv.8.lastBN.num_batches_tracked"));  // residual: the authors' lastBN
+  EXPECT_FALSE(has("features.10.conv.8.num_batches_tracked"));
+  EXPECT_TRUE(has("features.6.conv.8.running_mean"));  // stride 2, no shortcut: a plain BN
   EXPECT_TRUE(has("features.11.1.running_mean"));
   EXPECT_TRUE(has("features.13.weight"));
   EXPECT_EQ(names[names.size() - 2], "classifier.1.weight");

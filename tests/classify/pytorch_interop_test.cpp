@@ -1,107 +1,28 @@
 // Weights trained in PyTorch load into mite and give PyTorch's outputs. The fixture in
 // tests/classify/data/pytorch/ was written by scripts/pytorch/export_fixture.py (PyTorch 1.13.1,
 // Debian 12's python3-torch) from the reference module scripts/pytorch/microbotnet.py: a
-// MicroBotNet x0.32 state_dict (1 input channel, 10 classes, non-trivial BatchNorm statistics),
-// four fixed inputs and PyTorch's eval-mode logits for them. torch is not needed to run this.
+// MicroBotNet x0.32 state_dict in the authors' layout (1 input channel, 10 classes, non-trivial
+// BatchNorm statistics), saved as the authors' checkpoints are and converted by
+// scripts/pytorch/convert_authors_checkpoint.py, four fixed inputs and PyTorch's eval-mode
+// logits for them. torch is not needed to run this.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "autonomy/classify/models.hpp"
-#include "autonomy/classify/train_job.hpp"
-#include "autonomy/nn/safetensors.hpp"
+#include "tests/classify/pytorch_fixture.hpp"
 
 namespace mite::classify {
 namespace {
 
-namespace fs = std::filesystem;
-using nlohmann::json;
+using namespace interop;
 
-// Largest |mite - PyTorch| logit allowed. PyTorch's own float32 logits differ from its float64
-// ones by 3.7e-7 on these inputs (the fixture records it); summation order differs between the
-// two implementations, so allow a few hundred times that, still far below the logits' spread.
-constexpr double kTolerance = 1e-4;
-
-const fs::path kFixtureDir = fs::path(MITE_SOURCE_DIR) / "tests" / "classify" / "data" / "pytorch";
 const fs::path kWeights = kFixtureDir / "microbotnet_x032_1ch.safetensors";
 
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path.string());
-  return json::parse(in);
-}
-
-nn::Shape shape_of(const json& j) { return j.get<nn::Shape>(); }
-
-struct Fixture {
-  nn::Tensor inputs;
-  std::vector<float> logits;  // PyTorch, [n, classes] row-major
-  std::int64_t classes = 0;
-  std::vector<std::int64_t> argmax;
-};
-
-Fixture load_fixture() {
-  const json j = read_json(kFixtureDir / "microbotnet_x032_1ch.json");
-  Fixture f;
-  f.inputs = nn::Tensor(shape_of(j.at("input_shape")), j.at("inputs").get<std::vector<float>>());
-  f.logits = j.at("logits").get<std::vector<float>>();
-  f.classes = j.at("logits_shape").at(1).get<std::int64_t>();
-  f.argmax = j.at("argmax").get<std::vector<std::int64_t>>();
-  return f;
-}
-
-std::vector<std::int64_t> argmax_rows(const std::vector<float>& logits, std::int64_t classes) {
-  std::vector<std::int64_t> out;
-  for (std::size_t row = 0; row + static_cast<std::size_t>(classes) <= logits.size(); row += static_cast<std::size_t>(classes)) {
-    const auto begin = logits.begin() + static_cast<std::ptrdiff_t>(row);
-    out.push_back(std::max_element(begin, begin + classes) - begin);
-  }
-  return out;
-}
-
-double max_abs_difference(const nn::Tensor& ours, const std::vector<float>& theirs) {
-  if (static_cast<std::size_t>(ours.numel()) != theirs.size()) return INFINITY;
-  double worst = 0.0;
-  for (std::size_t i = 0; i < theirs.size(); ++i) {
-    worst = std::max(worst, std::abs(static_cast<double>(ours[static_cast<std::int64_t>(i)]) - theirs[i]));
-  }
-  return worst;
-}
-
-// The loading path of `mite eval` and of a scenario's classify task.
-nn::Tensor logits_of(const std::string& weights, const nn::Tensor& inputs, nn::Mode mode, bool fold) {
-  Classifier c = load_classifier(weights);
-  if (fold) c.model->fold_batchnorm();
-  return c.model->forward(inputs, mode);
-}
-
-class TempFile {
- public:
-  explicit TempFile(const std::string& stem)
-      : path_(fs::temp_directory_path() /
-              ("mite_pytorch_" + stem + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-               ".safetensors")) {}
-  ~TempFile() { fs::remove(path_); }
-  std::string string() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
-
-nn::NamedTensor& tensor_named(nn::SafetensorsFile& file, const std::string& name) {
-  for (nn::NamedTensor& t : file.tensors)
-    if (t.name == name) return t;
-  throw std::runtime_error("no tensor " + name);
-}
+Fixture load_fixture() { return interop::load_fixture(kFixtureDir / "microbotnet_x032_1ch.json"); }
 
 // Every state_dict key, shape and dtype of the PyTorch reference module, at several widths and
 // input channel counts (x0.10 exercises the block without expansion conv, x1.50 the widened
@@ -231,6 +152,56 @@ TEST(PytorchInterop, ExtraTensorInTheWeightsFileIsRefused) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("inputs"), std::string::npos) << e.what();
   }
+}
+
+// A tensor whose name differs from the layout (here the authors' lastBN spelled differently) is
+// refused with both names in the message, not silently left at its initial value.
+TEST(PytorchInterop, RenamedTensorIsRefused) {
+  nn::SafetensorsFile copy = nn::read_safetensors(kWeights.string());
+  tensor_named(copy, "features.3.conv.8.lastBN.weight").name = "features.3.conv.8.lastbn.weight";
+  TempFile file("renamed");
+  nn::write_safetensors(file.string(), copy);
+  try {
+    load_classifier(file.string());
+    FAIL() << "a renamed tensor was accepted";
+  } catch (const std::exception& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("missing features.3.conv.8.lastBN.weight"), std::string::npos) << message;
+    EXPECT_NE(message.find("unexpected features.3.conv.8.lastbn.weight"), std::string::npos) << message;
+  }
+}
+
+// Files mite wrote before it used the authors' names (the shipped Fashion-MNIST weights among
+// them) hold features.N.conv.8.* for the residual blocks' projection BN: they still load, to the
+// same logits; a file holding both spellings is refused (the old one is then unexpected).
+TEST(PytorchInterop, FilesWithMitesEarlierNamesStillLoad) {
+  const Fixture f = load_fixture();
+  const nn::SafetensorsFile original = nn::read_safetensors(kWeights.string());
+  nn::SafetensorsFile legacy = original;
+  int renamed = 0;
+  for (nn::NamedTensor& t : legacy.tensors) {
+    const std::size_t at = t.name.find(".lastBN.");
+    if (at == std::string::npos) continue;
+    t.name.erase(at, 7);
+    ++renamed;
+  }
+  EXPECT_EQ(renamed, 35);  // 7 residual blocks x 5 BN entries at x0.32
+  EXPECT_LE(logits_error_of_copy(legacy, "legacy", f), kTolerance);
+
+  nn::SafetensorsFile both = original;
+  both.tensors.push_back(tensor_named(legacy, "features.3.conv.8.weight"));
+  TempFile file("both");
+  nn::write_safetensors(file.string(), both);
+  EXPECT_THROW(load_classifier(file.string()), std::runtime_error);
+}
+
+// The exported files of many tools drop BatchNorm's num_batches_tracked; PyTorch loads them, so
+// mite does too (the counter does not change the outputs).
+TEST(PytorchInterop, NumBatchesTrackedIsOptional) {
+  const Fixture f = load_fixture();
+  nn::SafetensorsFile copy = nn::read_safetensors(kWeights.string());
+  std::erase_if(copy.tensors, [](const nn::NamedTensor& t) { return t.name.ends_with("num_batches_tracked"); });
+  EXPECT_LE(logits_error_of_copy(copy, "no_counters", f), kTolerance);
 }
 
 }  // namespace
