@@ -36,6 +36,12 @@ void KittiExport::add_frame(std::size_t index, sim::Time t, const render::Image&
   s.times.push_back(sim::to_seconds(t));
 }
 
+std::string KittiExport::add_estimate(std::size_t index, const std::string& task, const navigate::Trajectory& estimate) {
+  Sequence& s = sequences_.at(index);
+  s.estimates[task] = estimate;
+  return (fs::path("kitti") / s.robot / "results" / task / "00.txt").string();
+}
+
 void KittiExport::commit() {
   for (const auto& [index, s] : sequences_) {
     const auto paths = navigate::kitti_paths(fs::path(temp_dir_) / s.robot, 0);
@@ -44,6 +50,11 @@ void KittiExport::commit() {
                                       navigate::monocular_calibration(navigate::PinholeIntrinsics{in.fx, in.fy, in.cx, in.cy}));
     navigate::write_kitti_times(paths.sequence_directory / "times.txt", s.times);
     navigate::write_kitti_poses(paths.poses_file, s.poses);
+    for (const auto& [task, estimate] : s.estimates) {
+      const fs::path file = fs::path(temp_dir_) / s.robot / "results" / task / "00.txt";
+      fs::create_directories(file.parent_path());
+      navigate::write_kitti_poses(file, estimate);
+    }
   }
   const fs::path final_dir = fs::path(out_dir_) / "kitti";
   std::error_code ec;

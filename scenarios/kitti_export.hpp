@@ -6,6 +6,9 @@
 //   OUT/kitti/ROBOT/sequences/00/calib.txt                P0..P3 = K [I | 0] (monocular)
 //   OUT/kitti/ROBOT/sequences/00/times.txt                simulated time of each frame (s)
 //   OUT/kitti/ROBOT/poses/00.txt                          camera-to-world poses, world = first frame's camera
+//   OUT/kitti/ROBOT/results/TASK/00.txt                   a VO task's estimated poses, as it produced them
+//                                                         (same frames and convention: the KITTI devkit's
+//                                                         and evo's input beside poses/00.txt)
 // Frames go to OUT/.kitti.tmp while the run lasts; the folder becomes OUT/kitti only when the
 // run succeeds (discard() removes it otherwise).
 #include <Eigen/Geometry>
@@ -29,7 +32,11 @@ class KittiExport {
   void add_camera(std::size_t index, const std::string& robot, const render::PinholeIntrinsics& intrinsics);
   // One exposure of camera `index`: its frame and the body-convention camera pose of render/.
   void add_frame(std::size_t index, sim::Time t, const render::Image& frame, const Eigen::Isometry3d& world_from_camera);
-  // Writes calib, times and poses, then renames the temporary folder to OUT/kitti.
+  // A VO task's estimate of camera `index`'s poses (camera-to-world in the first frame's optical
+  // frame, one per frame it ran on), written at commit to results/TASK/00.txt. Returns that
+  // path relative to OUT.
+  std::string add_estimate(std::size_t index, const std::string& task, const navigate::Trajectory& estimate);
+  // Writes calib, times, poses and estimates, then renames the temporary folder to OUT/kitti.
   void commit();
   void discard();
 
@@ -40,6 +47,7 @@ class KittiExport {
     std::vector<double> times;
     navigate::Trajectory poses;
     Eigen::Isometry3d first_world_from_optical = Eigen::Isometry3d::Identity();
+    std::map<std::string, navigate::Trajectory> estimates;  // by VO task
   };
   std::string out_dir_;
   std::string temp_dir_;

@@ -781,6 +781,13 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   for (std::size_t i = 0; i < run.robots.size(); ++i) {
     const RobotRun& robot = run.robots[i];
     for (const auto& t : robot.tasks) base_station_fj = energy::checked_add(base_station_fj, t.tally().base_station);
+    json navigation = navigation_json(robot);
+    // /outputs/kitti: each VO task's estimate beside the true poses, for the KITTI devkit and evo.
+    for (std::size_t v = 0; run.kitti && v < robot.visual_odometry.size(); ++v) {
+      const VoRun& vo = robot.visual_odometry[v];
+      navigation[v]["kitti_estimate"] = run.kitti->add_estimate(i, vo.config->name, vo.estimate);
+      navigation[v]["kitti_ground_truth"] = (fs::path("kitti") / robot.config->name / "poses" / "00.txt").string();
+    }
     robots.push_back({{"id", i},
                       {"name", robot.config->name},
                       {"kind", robot.config->kind},
@@ -789,7 +796,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
                       {"battery", battery_json(*robot.account)},
                       {"tasks", tasks_json(robot)},
                       {"camera", camera_json(robot)},
-                      {"navigation", navigation_json(robot)},
+                      {"navigation", navigation},
                       {"classification", classification_json(robot)},
                       {"energy_csv", "energy_" + robot.config->name + ".csv"}});
   }

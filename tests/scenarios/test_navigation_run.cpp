@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "autonomy/navigate/kitti_io.hpp"
+#include "autonomy/navigate/trajectory_metrics.hpp"
 #include "render/image.hpp"
 #include "render/image_codecs.hpp"
 #include "sim/state_hash.hpp"
@@ -193,6 +194,41 @@ TEST(NavigationRun, KittiExportReadsBackAsTheRunSawIt) {
   image.pixels.assign(last.data, last.data + last.total());
   EXPECT_EQ(mite::sim::hex64(mite::render::frame_hash(image)), robot["camera"]["last_frame_hash"].get<std::string>());
   EXPECT_FALSE(std::filesystem::exists(dir + "/.kitti.tmp"));
+}
+
+// /outputs/kitti also holds each VO task's estimate in KITTI's pose format (results/TASK/00.txt,
+// named in the report): the translations of the trajectory CSV, and rotations whose KITTI
+// relative error, computed from the two files alone, is the report's.
+TEST(NavigationRun, KittiExportHoldsEachVoTasksEstimate) {
+  const auto [report, dir] = run_vo({"/duration_s=0.5", "/outputs/kitti=true"});
+  const json& nav = report["robots"][0]["navigation"][0];
+  ASSERT_EQ(nav["kitti_estimate"], "kitti/rig/results/" + nav["task"].get<std::string>() + "/00.txt");
+  ASSERT_EQ(nav["kitti_ground_truth"], "kitti/rig/poses/00.txt");
+  const auto estimate = mite::navigate::read_kitti_poses(dir + "/" + nav["kitti_estimate"].get<std::string>());
+  const auto truth = mite::navigate::read_kitti_poses(dir + "/" + nav["kitti_ground_truth"].get<std::string>());
+  ASSERT_EQ(estimate.size(), static_cast<std::size_t>(nav["frames"].get<int>()));
+  ASSERT_EQ(truth.size(), estimate.size());
+  EXPECT_TRUE(estimate[0].isApprox(mite::navigate::Pose::Identity(), 1e-15));
+  std::istringstream csv(mite::testing::read_text_file(dir + "/" + nav["trajectory_csv"].get<std::string>()));
+  std::string line;
+  std::getline(csv, line);
+  for (const auto& pose : estimate) {
+    ASSERT_TRUE(std::getline(csv, line));
+    std::vector<double> values;
+    std::stringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) values.push_back(std::stod(field));
+    EXPECT_NEAR(pose.translation().x(), values[5], 1e-12);
+    EXPECT_NEAR(pose.translation().y(), values[6], 1e-12);
+    EXPECT_NEAR(pose.translation().z(), values[7], 1e-12);
+  }
+  mite::navigate::RelativeErrorParams rel;
+  rel.lengths.clear();
+  for (int k = 1; k <= 8; ++k) rel.lengths.push_back(0.1 * k * nav["path_length_m"].get<double>());
+  rel.step = 1;
+  const auto r = mite::navigate::kitti_relative_error(estimate, truth, rel);
+  EXPECT_NEAR(r.rotation_deg_per_m, nav["relative"]["rotation_deg_per_m"].get<double>(), 1e-9);
+  EXPECT_NEAR(r.translation_percent, nav["relative"]["translation_percent"].get<double>(), 1e-9);
+  EXPECT_GT(r.segments, 0);
 }
 
 TEST(NavigationRun, NoKittiFolderUnlessAsked) {
