@@ -13,6 +13,7 @@ add_library(mite_scenarios
   training_view.cpp
   kitti_export.cpp
   numeric_guards.cpp
+  vo_metrics.cpp
   runner.cpp
   stage_profile.cpp
 )
@@ -23,7 +24,7 @@ add_executable(mite main.cpp cli.cpp)
 target_link_libraries(mite PRIVATE mite_scenarios mite_classify CLI11::CLI11 ${MITE_OPENCV_LIBS})
 # Command modules: each folder builds mite_<module> (over mite_scenarios) and registers its
 # subcommands in cli.cpp.
-foreach(module sweep learn keypoints)
+foreach(module sweep learn keypoints kitti_vo)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST MITE_SKIP_DIRS)
     add_subdirectory(${module})
     target_link_libraries(mite PRIVATE mite_${module})

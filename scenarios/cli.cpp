@@ -18,6 +18,7 @@
 #include "mite/build_info.hpp"
 #include "scenarios/command.hpp"
 #include "scenarios/keypoints/slipd_train.hpp"
+#include "scenarios/kitti_vo/kitti_vo_commands.hpp"
 #include "scenarios/learn/learn_commands.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/progress.hpp"
@@ -199,7 +200,8 @@ int run_cli(int argc, char** argv) {
   // Command modules (scenarios/<module>/) register their subcommands here, one line each.
   std::vector<RegisteredCommand> modules;
   for (auto& c : add_learn_commands(app)) modules.push_back(c);
-  for (auto& c : add_sweep_commands(app, {learn_command_for_sweeps()})) modules.push_back(c);
+  for (auto& c : add_kitti_vo_commands(app)) modules.push_back(c);
+  for (auto& c : add_sweep_commands(app, {learn_command_for_sweeps(), kitti_vo_command_for_sweeps()})) modules.push_back(c);
 
   bool models_json = false;
   auto* models = app.add_subcommand("models", "List the classifier zoo: parameters, true MACs, element-wise ops, "

@@ -37,6 +37,25 @@ AppearanceConfig read_appearance(ObjectReader o, const AppearanceConfig& fallbac
   return a;
 }
 
+render::NoiseParams read_noise(ObjectReader n, Problems& problems) {
+  const std::size_t before = problems.messages.size();
+  render::NoiseParams noise;
+  noise.sampler = n.choice("sampler", "ziggurat", {"ziggurat", "polar"}) == "polar" ? render::NormalSampler::polar
+                                                                                  : render::NormalSampler::ziggurat;
+  noise.gaussian_sigma = n.number("gaussian_sigma", 0.0, Range::closed(0.0, 255.0));
+  ObjectReader w = n.object("random_walk");
+  noise.random_walk.enabled = w.boolean("enabled", w.present());
+  noise.random_walk.limit = w.number("limit", noise.random_walk.limit, Range::closed(0.0, 255.0));
+  noise.random_walk.initial_sigma = w.number("initial_sigma", 0.0, Range::closed(0.0, 255.0));
+  w.finish();
+  noise.electrons_per_level = n.number("electrons_per_level", 0.0, Range::non_negative());
+  noise.fixed_offset_sigma = n.number("fixed_offset_sigma", 0.0, Range::closed(0.0, 255.0));
+  noise.fixed_gain_sigma = n.number("fixed_gain_sigma", 0.0, Range::closed(0.0, 1.0));
+  n.finish();
+  add_field_problems(problems, n.path(), before, noise.validate());
+  return noise;
+}
+
 std::optional<CameraSetup> read_camera(ObjectReader o, const robots::CameraMount& mount_fallback, Problems& problems) {
   const std::size_t before = problems.messages.size();
   CameraSetup c;
@@ -66,24 +85,10 @@ std::optional<CameraSetup> read_camera(ObjectReader o, const robots::CameraMount
   c.mount.roll_rad = m.number("roll_deg", mount_fallback.roll_rad / kDeg, Range::closed(-180.0, 180.0)) * kDeg;
   m.finish();
 
-  ObjectReader n = o.object("noise");
-  auto& noise = c.config.noise;
-  noise.sampler = n.choice("sampler", "ziggurat", {"ziggurat", "polar"}) == "polar" ? render::NormalSampler::polar
-                                                                                  : render::NormalSampler::ziggurat;
-  noise.gaussian_sigma = n.number("gaussian_sigma", 0.0, Range::closed(0.0, 255.0));
-  ObjectReader w = n.object("random_walk");
-  noise.random_walk.enabled = w.boolean("enabled", w.present());
-  noise.random_walk.limit = w.number("limit", noise.random_walk.limit, Range::closed(0.0, 255.0));
-  noise.random_walk.initial_sigma = w.number("initial_sigma", 0.0, Range::closed(0.0, 255.0));
-  w.finish();
-  noise.electrons_per_level = n.number("electrons_per_level", 0.0, Range::non_negative());
-  noise.fixed_offset_sigma = n.number("fixed_offset_sigma", 0.0, Range::closed(0.0, 255.0));
-  noise.fixed_gain_sigma = n.number("fixed_gain_sigma", 0.0, Range::closed(0.0, 1.0));
-  n.finish();
+  c.config.noise = read_noise(o.object("noise"), problems);
   o.finish();
   // render/ and robots/ name their own fields; the JSON keys above are the same names.
   add_field_problems(problems, o.path(), before, c.config.camera.validate());
-  add_field_problems(problems, o.path() + "/noise", before, c.config.noise.validate());
   add_field_problems(problems, o.path() + "/mount", before, c.mount.validate());
   if (!enabled) return std::nullopt;
   return c;

@@ -30,6 +30,7 @@
 #include "robots/camera_mount.hpp"
 #include "robots/imu.hpp"
 #include "scenarios/kitti_export.hpp"
+#include "scenarios/vo_metrics.hpp"
 #include "scenarios/placement_task.hpp"
 #include "scenarios/robot_model.hpp"
 #include "scenarios/scene_builder.hpp"
@@ -247,19 +248,6 @@ void observe_imu(RunState& run, RobotRun& robot) {
 }
 
 void reschedule_depletion(RunState& run, RobotRun& robot);
-
-// What one VO step did, as compute work. Counting rules (docs/TASKS.md): detector MACs as they
-// are; Lucas-Kanade 2 MACs per window-pixel visit (the gradient-times-residual products);
-// 15 MACs per Sampson residual and 12 per cheirality triangulation; one element-wise op per
-// pyramid pixel built; the detector's and non-maximum suppression's comparisons.
-energy::ComputeWork vo_compute_work(const navigate::VoStepWork& w) {
-  energy::ComputeWork c;
-  c.macs_fp32 = static_cast<std::int64_t>(w.detector.macs + 2 * w.tracker.window_pixel_visits +
-                                          15 * w.ransac.residual_evaluations + 12 * w.ransac.triangulations);
-  c.elementwise_ops = static_cast<std::int64_t>(w.tracker.pyramid_pixels);
-  c.comparisons = static_cast<std::int64_t>(w.detector.comparisons + w.detector.nms_comparisons);
-  return c;
-}
 
 void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const Eigen::Isometry3d& world_from_camera) {
   const Eigen::Isometry3d world_from_optical = world_from_camera * Eigen::Isometry3d(render::body_from_optical());
@@ -490,23 +478,10 @@ json channel_json(const std::optional<robots::SharedChannel>& channel, sim::Time
           {"queue_wait_s", {{"mean", channel->mean_wait_s()}, {"max", sim::to_seconds(channel->wait_max())}}}};
 }
 
-double path_length(const navigate::Trajectory& t) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < t.size(); ++i) length += (t[i].translation() - t[i - 1].translation()).norm();
-  return length;
-}
-
 std::string trajectory_csv(const VoRun& vo) {
-  std::string csv = "frame,time_s,truth_x_m,truth_y_m,truth_z_m,estimate_x_m,estimate_y_m,estimate_z_m\n";
-  char line[256];
-  for (std::size_t i = 0; i < vo.truth.size(); ++i) {
-    const auto& g = vo.truth[i].translation();
-    const auto& e = vo.estimate[i].translation();
-    std::snprintf(line, sizeof line, "%zu,%.9f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i, sim::to_seconds(vo.times[i]), g.x(), g.y(),
-                  g.z(), e.x(), e.y(), e.z());
-    csv += line;
-  }
-  return csv;
+  std::vector<double> times;
+  for (const sim::Time t : vo.times) times.push_back(sim::to_seconds(t));
+  return vo_trajectory_csv(times, vo.truth, vo.estimate);
 }
 
 // Accuracy of each visual-odometry task against the camera's true motion. The KITTI relative
@@ -526,32 +501,8 @@ json navigation_json(const RobotRun& robot) {
                 {"mean_tracked", frames ? static_cast<double>(vo.tracked) / static_cast<double>(frames) : 0.0},
                 {"path_length_m", length},
                 {"trajectory_csv", "trajectory_" + robot.config->name + "_" + vo.config->name + ".csv"}};
-    if (frames > 0) {
-      const energy::ComputeWork total = vo_compute_work(vo.work);
-      const auto per_frame = [frames](auto v) { return static_cast<double>(v) / static_cast<double>(frames); };
-      row["work_per_frame"] = {{"detector_macs", per_frame(vo.work.detector.macs)},
-                               {"detector_comparisons", per_frame(vo.work.detector.comparisons + vo.work.detector.nms_comparisons)},
-                               {"macs_fp32", per_frame(total.macs_fp32)},
-                               {"elementwise_ops", per_frame(total.elementwise_ops)},
-                               {"comparisons", per_frame(total.comparisons)}};
-    }
-    if (frames >= 2) {
-      const auto errors = navigate::position_errors(vo.estimate, vo.truth);
-      const auto ate = navigate::absolute_trajectory_error(vo.estimate, vo.truth, /*with_scale=*/true);
-      navigate::RelativeErrorParams rel;
-      rel.lengths.clear();
-      for (int k = 1; k <= 8; ++k) rel.lengths.push_back(0.1 * k * length);
-      rel.step = 1;
-      json relative = nullptr;
-      if (length > 0.0) {
-        const auto r = navigate::kitti_relative_error(vo.estimate, vo.truth, rel);
-        relative = {{"translation_percent", r.translation_percent}, {"rotation_deg_per_m", r.rotation_deg_per_m}, {"segments", r.segments}};
-      }
-      row["errors"] = {{"mean_euclidean_m", errors.mean_euclidean}, {"mse_m2", errors.mse}, {"rmse_m", errors.rmse}, {"max_m", errors.max},
-                       {"final_m", (vo.estimate.back().translation() - vo.truth.back().translation()).norm()}};
-      row["ate"] = {{"rmse_m", ate.rmse}, {"mean_m", ate.mean}, {"scale", ate.alignment.scale}};
-      row["relative"] = relative;
-    }
+    if (frames > 0) row["work_per_frame"] = vo_work_per_frame_json(vo.work, frames);
+    add_vo_accuracy_json(row, vo.estimate, vo.truth);
     out.push_back(row);
   }
   return out;

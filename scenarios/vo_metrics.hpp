@@ -1,0 +1,36 @@
+#pragma once
+// What a visual-odometry run reports, shared by a scenario's VO tasks (runner.cpp) and
+// `mite vo` on a KITTI sequence (kitti_vo/): its work as priced compute, and its accuracy
+// against the true camera poses.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "autonomy/navigate/op_counts.hpp"
+#include "autonomy/navigate/trajectory.hpp"
+#include "energy/usage.hpp"
+
+namespace mite::scenarios {
+
+// What one VO step did, as compute work. Counting rules (docs/TASKS.md): detector MACs as they
+// are; Lucas-Kanade 2 MACs per window-pixel visit (the gradient-times-residual products);
+// 15 MACs per Sampson residual and 12 per cheirality triangulation; one element-wise op per
+// pyramid pixel built; the detector's and non-maximum suppression's comparisons.
+energy::ComputeWork vo_compute_work(const navigate::VoStepWork& w);
+
+double path_length(const navigate::Trajectory& t);
+
+// trajectory_*.csv: frame, time_s, truth and estimate positions (truth NaN when `truth` is empty).
+std::string vo_trajectory_csv(const std::vector<double>& times_s, const navigate::Trajectory& truth,
+                              const navigate::Trajectory& estimate);
+
+// The report's "work_per_frame" object for `total` summed over `frames` (> 0) frames.
+nlohmann::json vo_work_per_frame_json(const navigate::VoStepWork& total, std::int64_t frames);
+
+// Adds "errors", "ate" and "relative" (KITTI's relative error over sub-sequences of 10 %, ...,
+// 80 % of the path; null for a path of length 0) to `row` when there are at least two frames.
+void add_vo_accuracy_json(nlohmann::json& row, const navigate::Trajectory& estimate, const navigate::Trajectory& truth);
+
+}  // namespace mite::scenarios
