@@ -47,6 +47,7 @@ json report_json(const KittiVoConfig& c, const KittiVoResult& r, double wall_s) 
       {"resolution", {c.width, c.height}},
       {"first_frame", c.first_frame},
       {"frames", frames},
+      {"sim_time_s", frames ? r.times.back() - r.times.front() : 0.0},  // the sequence time covered
       {"detector", navigate::to_string(c.visual_odometry.params.detector.kind)},
       {"mean_noise_sigma", per_frame([&] { double s = 0; for (double v : r.noise_sigma) s += v; return s; }())},
       {"pose_updates", r.pose_updates},

@@ -216,3 +216,23 @@ TEST(KittiVo, MalformedKittiFilesAreRefusedWithFileAndLine) {
                            dir + "/out"}, 2);
   EXPECT_NE(imu["err"].get<std::string>().find("/visual_odometry/scale_source"), std::string::npos) << imu["err"];
 }
+
+// Sweepable like any scenario: `"command": "vo"`, axes over the config's keys, seeds over the noise.
+TEST(KittiVo, SweepsRunItAsAnyScenario) {
+  const std::string run_dir = exported_run(0.3);
+  const std::string dir = mite::testing::make_temp_dir("kitti_vo_sweep");
+  write_config(dir, {{"sequence", run_dir + "/kitti/rig/sequences/00"},
+                     {"poses", run_dir + "/kitti/rig/poses/00.txt"},
+                     {"visual_odometry", example_vo_keys()}});
+  std::ofstream(dir + "/sweep.json") << json{{"name", "vo_sweep"}, {"command", "vo"}, {"scenario", "vo.json"},
+                                             {"axes", {{{"pointer", "/noise/gaussian_sigma"}, {"values", {0, 20}}}}},
+                                             {"seeds", 2},
+                                             {"metrics", {"/errors/mse_m2", "/energy/total_j"}}}
+                                            .dump();
+  const auto r = run_process({MITE_BINARY, "sweep", dir + "/sweep.json", "--out", dir + "/sweep", "-j", "2", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const std::string results = read_text_file(dir + "/sweep/results.jsonl");
+  EXPECT_EQ(std::count(results.begin(), results.end(), '\n'), 4);
+  const json summary = json::parse(read_text_file(dir + "/sweep/summary.json"));
+  EXPECT_NE(summary.dump().find("/errors/mse_m2"), std::string::npos);
+}
