@@ -8,7 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenarios/kitti_vo/kitti_vo_commands.hpp"
 #include "scenarios/learn/learn_commands.hpp"
+#include "scenarios/runner.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/sweep/sweep_spec.hpp"
 #include "tests/support/process.hpp"
@@ -28,9 +30,29 @@ std::string write_sweep(const std::string& dir, const json& sweep) {
   return path;
 }
 
+// A `mite vo` experiment reads a sequence rendered first (docs/RESULTS.md gives the command); here
+// its config is validated, with every cell's overrides, on a small sequence exported now.
+scenarios::SweepableCommand vo_command_on_a_small_sequence() {
+  scenarios::LoadOptions options;
+  for (const char* set : {"/duration_s=0.2", "/outputs/kitti=true"}) options.overrides.push_back(scenarios::parse_override(set));
+  scenarios::RunOptions run;
+  run.out_dir = make_temp_dir("experiment_vo_sequence") + "/out";
+  scenarios::run_scenario(
+      scenarios::load_scenario_file(std::string(MITE_SOURCE_DIR) + "/scenarios/examples/visual_odometry.json", options), run);
+  scenarios::SweepableCommand vo = scenarios::kitti_vo_command_for_sweeps();
+  const auto load = vo.load;
+  const std::string kitti = run.out_dir + "/kitti/rig";
+  vo.load = [load, kitti](const std::string& path, std::vector<scenarios::Override> overrides) {
+    overrides.push_back({"/sequence", kitti + "/sequences/00"});
+    overrides.push_back({"/poses", kitti + "/poses/00.txt"});
+    return load(path, overrides);
+  };
+  return vo;
+}
+
 TEST(ExperimentSweeps, EveryExperimentSweepFileIsValid) {
-  const std::vector<scenarios::SweepableCommand> commands = {scenarios::run_command_for_sweeps(),
-                                                             scenarios::learn_command_for_sweeps()};
+  const std::vector<scenarios::SweepableCommand> commands = {
+      scenarios::run_command_for_sweeps(), scenarios::learn_command_for_sweeps(), vo_command_on_a_small_sequence()};
   std::size_t sweeps = 0;
   std::set<std::string> names;
   for (const auto& entry : fs::directory_iterator(std::string(MITE_SOURCE_DIR) + "/scenarios/experiments")) {
@@ -50,7 +72,7 @@ TEST(ExperimentSweeps, EveryExperimentSweepFileIsValid) {
   // Navigation (docs/RESULTS.md): the medium trajectory's sweeps and the easy and hard ones'.
   for (const char* name : {"nav_static_noise", "nav_static_noise_redetect", "nav_dynamic_noise", "nav_detectors", "nav_dt_range",
                            "nav_slipd_static_noise", "nav_easy_static_noise", "nav_easy_dynamic_noise", "nav_hard_static_noise",
-                           "nav_hard_dynamic_noise"}) {
+                           "nav_hard_dynamic_noise", "kitti_scale_static_noise", "kitti_scale_dynamic_noise"}) {
     EXPECT_TRUE(names.contains(name)) << name << ".json: not among the experiment sweep files validated here";
   }
 }
