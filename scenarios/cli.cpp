@@ -16,10 +16,12 @@
 #include <opencv2/core/utils/logger.hpp>
 
 #include "autonomy/classify/model_table.hpp"
+#include "autonomy/classify/array_eval.hpp"
 #include "autonomy/classify/train_job.hpp"
 #include "mite/build_info.hpp"
 #include "scenarios/command.hpp"
 #include "scenarios/keypoints/slipd_train.hpp"
+#include "scenarios/kitti_vo/kitti_vo_commands.hpp"
 #include "scenarios/learn/learn_commands.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/output_dir.hpp"
@@ -263,7 +265,8 @@ int run_cli(int argc, char** argv) {
   // Command modules (scenarios/<module>/) register their subcommands here, one line each.
   std::vector<RegisteredCommand> modules;
   for (auto& c : add_learn_commands(app)) modules.push_back(c);
-  for (auto& c : add_sweep_commands(app, {learn_command_for_sweeps()})) modules.push_back(c);
+  for (auto& c : add_kitti_vo_commands(app)) modules.push_back(c);
+  for (auto& c : add_sweep_commands(app, {learn_command_for_sweeps(), kitti_vo_command_for_sweeps()})) modules.push_back(c);
 
   bool models_json = false;
   auto* models = app.add_subcommand("models", "List the classifier zoo: parameters, true MACs, element-wise ops, "
@@ -289,6 +292,10 @@ int run_cli(int argc, char** argv) {
   eval->add_option("--limit", eval_limit, "Evaluate only the first N test images")->check(CLI::NonNegativeNumber);
   eval->add_flag("--int8", eval_int8, "Also quantise to int8 (calibrated on 512 training images) and report both accuracies");
   eval->add_flag("--json", eval_json, "Print JSON");
+  std::string eval_input;
+  eval->add_option("--input", eval_input,
+                   "Instead of a dataset's accuracy, the logits and argmax of every image in a float32 .npy array "
+                   "(N, C, H, W), preprocessed only as the weights' metadata says (docs/MODELS.md)");
 
   try {
     app.parse(argc, argv);
@@ -347,6 +354,11 @@ int run_cli(int argc, char** argv) {
       dataset.test_limit = eval_limit;
       nlohmann::json result;
       try {
+        if (!eval_input.empty()) {
+          result = classify::evaluate_array(eval_weights, eval_input);
+          std::printf("%s", eval_json ? (result.dump(2) + "\n").c_str() : classify::array_evaluation_text(result).c_str());
+          return kExitOk;
+        }
         result = eval_int8 ? classify::evaluate_int8(eval_weights, dataset) : classify::evaluate_classifier(eval_weights, dataset);
       } catch (const std::invalid_argument& e) {
         throw InputError({e.what()});

@@ -15,6 +15,8 @@ std::shared_ptr<const render::Image> read_image_input(InputFiles& files, const s
 AppearanceConfig read_appearance(ObjectReader appearance, const AppearanceConfig& fallback, InputFiles& files,
                                  Problems& problems);
 // `mount_fallback` is the robot kind's default camera position (robots/devices.hpp).
+// A camera's /noise object (render::NoiseParams; the keys are its field names).
+render::NoiseParams read_noise(ObjectReader noise, Problems& problems);
 std::optional<CameraSetup> read_camera(ObjectReader camera, const robots::CameraMount& mount_fallback, Problems& problems);
 
 }  // namespace mite::scenarios

@@ -32,6 +32,7 @@
 #include "robots/camera_mount.hpp"
 #include "robots/imu.hpp"
 #include "scenarios/kitti_export.hpp"
+#include "scenarios/vo_metrics.hpp"
 #include "scenarios/placement_task.hpp"
 #include "scenarios/robot_model.hpp"
 #include "scenarios/scene_builder.hpp"
@@ -257,19 +258,6 @@ void observe_imu(RunState& run, RobotRun& robot) {
 }
 
 void reschedule_depletion(RunState& run, RobotRun& robot);
-
-// What one VO step did, as compute work. Counting rules (docs/TASKS.md): detector MACs as they
-// are; Lucas-Kanade 2 MACs per window-pixel visit (the gradient-times-residual products);
-// 15 MACs per Sampson residual and 12 per cheirality triangulation; one element-wise op per
-// pyramid pixel built; the detector's and non-maximum suppression's comparisons.
-energy::ComputeWork vo_compute_work(const navigate::VoStepWork& w) {
-  energy::ComputeWork c;
-  c.macs_fp32 = static_cast<std::int64_t>(w.detector.macs + 2 * w.tracker.window_pixel_visits +
-                                          15 * w.ransac.residual_evaluations + 12 * w.ransac.triangulations);
-  c.elementwise_ops = static_cast<std::int64_t>(w.tracker.pyramid_pixels);
-  c.comparisons = static_cast<std::int64_t>(w.detector.comparisons + w.detector.nms_comparisons);
-  return c;
-}
 
 // Frame `frame`'s pose has arrived: it is the estimate for that frame and for the frames after
 // it up to the next one whose pose had already arrived (results can overtake each other when
@@ -527,37 +515,10 @@ json channel_json(const std::optional<robots::SharedChannel>& channel, sim::Time
           {"queue_wait_s", {{"mean", channel->mean_wait_s()}, {"max", sim::to_seconds(channel->wait_max())}}}};
 }
 
-double path_length(const navigate::Trajectory& t) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < t.size(); ++i) length += (t[i].translation() - t[i - 1].translation()).norm();
-  return length;
-}
-
-// The camera positions of trajectory_ROBOT_TASK.csv (docs/REPORT.md): first in the first
-// frame's optical frame (x right, y down, z forward: what VO estimates and the errors compare),
-// then in world axes (z up, so x and y are the ground plane): the truth, the raw estimate placed
-// by the true first camera pose, and the estimate after the similarity alignment ATE uses.
 std::string trajectory_csv(const VoRun& vo) {
-  std::string csv = "frame,time_s,truth_x_m,truth_y_m,truth_z_m,estimate_x_m,estimate_y_m,estimate_z_m,"
-                    "world_truth_x_m,world_truth_y_m,world_truth_z_m,world_estimate_x_m,world_estimate_y_m,world_estimate_z_m,"
-                    "world_aligned_estimate_x_m,world_aligned_estimate_y_m,world_aligned_estimate_z_m\n";
-  std::optional<navigate::Similarity> alignment;
-  if (vo.truth.size() >= 2) alignment = navigate::absolute_trajectory_error(vo.estimate, vo.truth, /*with_scale=*/true).alignment;
-  char line[512];
-  auto xyz = [&line](const Eigen::Vector3d& p) {
-    std::snprintf(line, sizeof line, ",%.17g,%.17g,%.17g", p.x(), p.y(), p.z());
-    return std::string(line);
-  };
-  for (std::size_t i = 0; i < vo.truth.size(); ++i) {
-    const Eigen::Vector3d& g = vo.truth[i].translation();
-    const Eigen::Vector3d& e = vo.estimate[i].translation();
-    std::snprintf(line, sizeof line, "%zu,%.9f", i, sim::to_seconds(vo.times[i]));
-    std::string row = line;
-    row += xyz(g) + xyz(e) + xyz(vo.first_world_from_optical * g) + xyz(vo.first_world_from_optical * e);
-    row += alignment ? xyz(vo.first_world_from_optical * alignment->apply(e)) : std::string(",,,");
-    csv += row + "\n";
-  }
-  return csv;
+  std::vector<double> times;
+  for (const sim::Time t : vo.times) times.push_back(sim::to_seconds(t));
+  return vo_trajectory_csv(times, vo.truth, vo.estimate, &vo.first_world_from_optical);
 }
 
 // Accuracy of each visual-odometry task against the camera's true motion. The KITTI relative
@@ -579,32 +540,8 @@ json navigation_json(const RobotRun& robot) {
                 {"mean_tracked", frames ? static_cast<double>(vo.tracked) / static_cast<double>(frames) : 0.0},
                 {"path_length_m", length},
                 {"trajectory_csv", "trajectory_" + robot.config->name + "_" + vo.config->name + ".csv"}};
-    if (frames > 0) {
-      const energy::ComputeWork total = vo_compute_work(vo.work);
-      const auto per_frame = [frames](auto v) { return static_cast<double>(v) / static_cast<double>(frames); };
-      row["work_per_frame"] = {{"detector_macs", per_frame(vo.work.detector.macs)},
-                               {"detector_comparisons", per_frame(vo.work.detector.comparisons + vo.work.detector.nms_comparisons)},
-                               {"macs_fp32", per_frame(total.macs_fp32)},
-                               {"elementwise_ops", per_frame(total.elementwise_ops)},
-                               {"comparisons", per_frame(total.comparisons)}};
-    }
-    if (frames >= 2) {
-      const auto errors = navigate::position_errors(vo.estimate, vo.truth);
-      const auto ate = navigate::absolute_trajectory_error(vo.estimate, vo.truth, /*with_scale=*/true);
-      navigate::RelativeErrorParams rel;
-      rel.lengths.clear();
-      for (int k = 1; k <= 8; ++k) rel.lengths.push_back(0.1 * k * length);
-      rel.step = 1;
-      json relative = nullptr;
-      if (length > 0.0) {
-        const auto r = navigate::kitti_relative_error(vo.estimate, vo.truth, rel);
-        relative = {{"translation_percent", r.translation_percent}, {"rotation_deg_per_m", r.rotation_deg_per_m}, {"segments", r.segments}};
-      }
-      row["errors"] = {{"mean_euclidean_m", errors.mean_euclidean}, {"mse_m2", errors.mse}, {"rmse_m", errors.rmse}, {"max_m", errors.max},
-                       {"final_m", (vo.estimate.back().translation() - vo.truth.back().translation()).norm()}};
-      row["ate"] = {{"rmse_m", ate.rmse}, {"mean_m", ate.mean}, {"scale", ate.alignment.scale}};
-      row["relative"] = relative;
-    }
+    if (frames > 0) row["work_per_frame"] = vo_work_per_frame_json(vo.work, frames);
+    add_vo_accuracy_json(row, vo.estimate, vo.truth);
     out.push_back(row);
   }
   return out;
@@ -828,6 +765,13 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   for (std::size_t i = 0; i < run.robots.size(); ++i) {
     const RobotRun& robot = run.robots[i];
     for (const auto& t : robot.tasks) base_station_fj = energy::checked_add(base_station_fj, t.tally().base_station);
+    json navigation = navigation_json(robot);
+    // /outputs/kitti: each VO task's estimate beside the true poses, for the KITTI devkit and evo.
+    for (std::size_t v = 0; run.kitti && v < robot.visual_odometry.size(); ++v) {
+      const VoRun& vo = robot.visual_odometry[v];
+      navigation[v]["kitti_estimate"] = run.kitti->add_estimate(i, vo.config->name, vo.estimate);
+      navigation[v]["kitti_ground_truth"] = (fs::path("kitti") / robot.config->name / "poses" / "00.txt").string();
+    }
     robots.push_back({{"id", i},
                       {"name", robot.config->name},
                       {"kind", robot.config->kind},
@@ -836,7 +780,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
                       {"battery", battery_json(*robot.account)},
                       {"tasks", tasks_json(robot)},
                       {"camera", camera_json(robot)},
-                      {"navigation", navigation_json(robot)},
+                      {"navigation", navigation},
                       {"classification", classification_json(robot)},
                       {"energy_csv", "energy_" + robot.config->name + ".csv"}});
   }

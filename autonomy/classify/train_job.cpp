@@ -405,7 +405,7 @@ Classifier load_classifier(const nn::SafetensorsFile& file, const std::string& w
     c.content_size = size;
   }
   c.model = build_model(c.spec);
-  nn::load_state(*c.model, file, weights_path);
+  nn::load_state(*c.model, with_legacy_names_updated(*c.model, file), weights_path);
   for (const auto& [key, value] : file.metadata) c.metadata[key] = value;
   return c;
 }
