@@ -84,7 +84,9 @@ KittiVoConfig load_kitti_vo_file(const std::string& path, const std::vector<std:
     in.height = c.height;
   }
   ObjectReader vo = root.object("visual_odometry");
-  c.visual_odometry = read_visual_odometry(vo, camera, base_dir.string(), problems);
+  // A Leaky-SLIPD mask the config names resolves against its folder, as a scenario's does.
+  InputFiles files(base_dir.empty() ? fs::path(".") : base_dir);
+  c.visual_odometry = read_visual_odometry(vo, camera, files, problems);
   vo.finish();
   if (c.visual_odometry.scale_source == ScaleSource::imu)
     problems.add("/visual_odometry/scale_source", "\"imu\" needs a robot's IMU; a KITTI sequence run takes its scale from the poses (\"truth\")");
