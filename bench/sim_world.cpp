@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "scenarios/load.hpp"
+#include "scenarios/config/load.hpp"
 #include "sim/world.hpp"
 
 using namespace mite;

@@ -1,33 +1,43 @@
+# mite_scenarios: the application layer's core, in parts (the layout: ../shared/DESIGN.md):
+#   config/  JSON loading and validation: file -> JSON -> overrides -> ScenarioConfig
+#   run/     the event loop and run state, scene builder, robot model, outputs
+#   tasks/   the task kinds and the placement machinery they share
+#   report/  report.json's builders, report.html, SVG plots, the HTML page, the training view
 add_library(mite_scenarios
-  json_reader.cpp
-  input_files.cpp
-  load.cpp
-  read_energy.cpp
-  read_robots.cpp
-  read_render.cpp
-  read_cards.cpp
-  scene_builder.cpp
-  robot_model.cpp
-  placement_task.cpp
-  output_files.cpp
-  output_dir.cpp
-  seed_option.cpp
-  progress.cpp
-  training_view.cpp
-  kitti_export.cpp
-  numeric_guards.cpp
-  vo_metrics.cpp
-  runner.cpp
-  stage_profile.cpp
+  config/json_reader.cpp
+  config/input_files.cpp
+  config/load.cpp
+  config/read_energy.cpp
+  config/read_robots.cpp
+  config/read_render.cpp
+  config/read_cards.cpp
+  run/scene_builder.cpp
+  run/robot_model.cpp
+  run/output_files.cpp
+  run/output_dir.cpp
+  run/kitti_export.cpp
+  run/runner.cpp
+  run/stage_profile.cpp
+  tasks/placement_task.cpp
+  tasks/numeric_guards.cpp
+  tasks/vo_metrics.cpp
+  report/training_view.cpp
+  report/html_page.cpp
+  report/svg_plots.cpp
+  report/report_inputs.cpp
+  report/report_html.cpp
+  report/report_results_html.cpp
+  cli/seed_option.cpp
+  cli/progress.cpp
 )
 target_link_libraries(mite_scenarios PUBLIC mite_sim mite_energy mite_robots mite_render mite_navigate mite_classify nlohmann_json::nlohmann_json ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
 
-# The CLI: main.cpp and cli.cpp, over mite_scenarios and the command modules.
-add_executable(mite main.cpp cli.cpp)
+# The CLI (cli/): main.cpp and cli.cpp, over mite_scenarios and the command modules.
+add_executable(mite cli/main.cpp cli/cli.cpp)
 target_link_libraries(mite PRIVATE mite_scenarios mite_classify CLI11::CLI11 ${MITE_OPENCV_LIBS})
 # Command modules: each folder builds mite_<module> (over mite_scenarios) and registers its
-# subcommands in cli.cpp.
-foreach(module sweep learn keypoints kitti_vo)
+# subcommands in cli/cli.cpp.
+foreach(module sweep learn train kitti_vo)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST MITE_SKIP_DIRS)
     add_subdirectory(${module})
     target_link_libraries(mite PRIVATE mite_${module})

@@ -12,7 +12,7 @@ namespace mite::sim {
 
 // The temporary name for `path`: ".NAME.tmp<PID>" beside it. Hidden, so a listing never shows
 // a half-written file; the PID tells a live writer's file from a killed one's
-// (scenarios/output_dir.hpp cleans the latter).
+// (scenarios/run/output_dir.hpp cleans the latter).
 std::string temp_name_for(const std::string& path);
 
 // Creates `path` as a new, empty file (mode 0666 less the umask); throws std::runtime_error

@@ -11,10 +11,10 @@
 #include "autonomy/navigate/keypoint_detector.hpp"
 #include "energy/usage.hpp"
 #include "mite/build_info.hpp"
-#include "scenarios/cli.hpp"
+#include "scenarios/cli/cli.hpp"
 #include "scenarios/kitti_vo/kitti_vo_run.hpp"
-#include "scenarios/output_files.hpp"
-#include "scenarios/vo_metrics.hpp"
+#include "scenarios/run/output_files.hpp"
+#include "scenarios/tasks/vo_metrics.hpp"
 
 namespace mite::scenarios {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "scenarios/command.hpp"
+#include "scenarios/cli/command.hpp"
 
 namespace mite::scenarios {
 

@@ -3,9 +3,9 @@
 #include <exception>
 
 #include "scenarios/learn/json_document.hpp"
-#include "scenarios/load.hpp"
-#include "scenarios/read_energy.hpp"
-#include "scenarios/read_render.hpp"
+#include "scenarios/config/load.hpp"
+#include "scenarios/config/read_energy.hpp"
+#include "scenarios/config/read_render.hpp"
 #include "sim/sha256.hpp"
 
 namespace mite::scenarios {

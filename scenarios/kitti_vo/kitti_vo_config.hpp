@@ -14,7 +14,7 @@
 #include "autonomy/navigate/kitti_io.hpp"
 #include "energy/cost_model.hpp"
 #include "render/noise.hpp"
-#include "scenarios/config.hpp"
+#include "scenarios/config/config.hpp"
 
 namespace mite::scenarios {
 

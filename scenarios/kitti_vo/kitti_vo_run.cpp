@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "render/image.hpp"
-#include "scenarios/load.hpp"
-#include "scenarios/numeric_guards.hpp"
+#include "scenarios/config/load.hpp"
+#include "scenarios/tasks/numeric_guards.hpp"
 
 namespace mite::scenarios {
 

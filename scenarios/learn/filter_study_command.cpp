@@ -10,14 +10,14 @@
 
 #include "autonomy/locomote/filter_study.hpp"
 #include "mite/build_info.hpp"
-#include "scenarios/cli.hpp"
+#include "scenarios/cli/cli.hpp"
 #include "scenarios/learn/filter_study_plot.hpp"
 #include "scenarios/learn/json_document.hpp"
 #include "scenarios/learn/quadrotor_transitions.hpp"
 #include "scenarios/learn/read_model_settings.hpp"
-#include "scenarios/output_files.hpp"
-#include "scenarios/seed_option.hpp"
-#include "scenarios/read_robots.hpp"
+#include "scenarios/run/output_files.hpp"
+#include "scenarios/cli/seed_option.hpp"
+#include "scenarios/config/read_robots.hpp"
 #include "sim/sha256.hpp"
 
 namespace mite::scenarios {

@@ -4,7 +4,7 @@
 // the simulator. Writes filter_study.json, filter_study.csv and filter_study.svg.
 #include <CLI/CLI.hpp>
 
-#include "scenarios/command.hpp"
+#include "scenarios/cli/command.hpp"
 
 namespace mite::scenarios {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/json_reader.hpp"
-#include "scenarios/load.hpp"
+#include "scenarios/config/json_reader.hpp"
+#include "scenarios/config/load.hpp"
 
 namespace mite::scenarios {
 

@@ -8,13 +8,13 @@
 #include <string>
 #include <unistd.h>
 
-#include "scenarios/cli.hpp"
+#include "scenarios/cli/cli.hpp"
 #include "scenarios/learn/filter_study_command.hpp"
 #include "scenarios/learn/learn_report.hpp"
 #include "scenarios/learn/learn_run.hpp"
 #include "scenarios/learn/learn_scenario.hpp"
-#include "scenarios/output_files.hpp"
-#include "scenarios/seed_option.hpp"
+#include "scenarios/run/output_files.hpp"
+#include "scenarios/cli/seed_option.hpp"
 
 namespace mite::scenarios {
 namespace {

@@ -1,12 +1,12 @@
 #pragma once
 // The learning command module: `mite learn SCENARIO` (the walker learns a gait, Algorithm 1 or
 // the random-search baseline) and `mite filter-study EXPERIMENT` (the paper's data-filtering
-// experiment on simulated quadrotor transitions). Registered in scenarios/cli.cpp.
+// experiment on simulated quadrotor transitions). Registered in scenarios/cli/cli.cpp.
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "scenarios/command.hpp"
+#include "scenarios/cli/command.hpp"
 
 namespace mite::scenarios {
 

@@ -12,7 +12,7 @@
 #include "scenarios/learn/learn_model_json.hpp"
 #include "scenarios/learn/walker_gait.hpp"
 #include "scenarios/learn/walker_trial.hpp"
-#include "scenarios/runner.hpp"
+#include "scenarios/run/runner.hpp"
 #include "sim/random.hpp"
 
 namespace mite::scenarios {

@@ -1,9 +1,9 @@
 #include "scenarios/learn/learn_scenario.hpp"
 
-#include "scenarios/json_reader.hpp"
+#include "scenarios/config/json_reader.hpp"
 #include "scenarios/learn/json_document.hpp"
 #include "scenarios/learn/read_model_settings.hpp"
-#include "scenarios/read_robots.hpp"
+#include "scenarios/config/read_robots.hpp"
 #include "sim/sha256.hpp"
 
 namespace mite::scenarios {

@@ -13,9 +13,9 @@
 #include "autonomy/locomote/gait.hpp"
 #include "autonomy/locomote/rollout.hpp"
 #include "energy/placement.hpp"
-#include "scenarios/config.hpp"
+#include "scenarios/config/config.hpp"
 #include "scenarios/learn/read_model_settings.hpp"
-#include "scenarios/load.hpp"
+#include "scenarios/config/load.hpp"
 #include "sim/time.hpp"
 
 namespace mite::scenarios {

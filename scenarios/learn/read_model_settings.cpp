@@ -1,6 +1,6 @@
 #include "scenarios/learn/read_model_settings.hpp"
 
-#include "scenarios/read_robots.hpp"
+#include "scenarios/config/read_robots.hpp"
 
 namespace mite::scenarios {
 

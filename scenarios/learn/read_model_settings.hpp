@@ -4,7 +4,7 @@
 #include "autonomy/locomote/gp_dynamics.hpp"
 #include "autonomy/locomote/mlp_dynamics.hpp"
 #include "autonomy/locomote/model_trainer.hpp"
-#include "scenarios/json_reader.hpp"
+#include "scenarios/config/json_reader.hpp"
 
 namespace mite::scenarios {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "robots/walker.hpp"
-#include "scenarios/config.hpp"
+#include "scenarios/config/config.hpp"
 #include "sim/time.hpp"
 
 namespace mite::scenarios {

@@ -2,11 +2,6 @@
 # axes of --set overrides and seeds, run each combination as its own `mite run` process and
 # aggregate the results; reports turn a run's report.json and CSVs into a self-contained HTML page.
 add_library(mite_sweep
-  html_page.cpp
-  svg_plots.cpp
-  report_inputs.cpp
-  report_html.cpp
-  report_results_html.cpp
   sweep_spec.cpp
   run_plan.cpp
   results_log.cpp

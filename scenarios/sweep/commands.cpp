@@ -5,8 +5,8 @@
 #include <memory>
 #include <thread>
 
-#include "scenarios/sweep/report_html.hpp"
-#include "scenarios/training_view.hpp"
+#include "scenarios/report/report_html.hpp"
+#include "scenarios/report/training_view.hpp"
 #include "scenarios/sweep/sweep_runner.hpp"
 #include "scenarios/sweep/sweep_spec.hpp"
 

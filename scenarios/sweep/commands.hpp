@@ -5,8 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "scenarios/command.hpp"
-#include "scenarios/sweep/report_html.hpp"
+#include "scenarios/cli/command.hpp"
+#include "scenarios/report/report_html.hpp"
 
 namespace mite::scenarios {
 

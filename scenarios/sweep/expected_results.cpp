@@ -1,6 +1,6 @@
 #include "scenarios/sweep/expected_results.hpp"
 
-#include "scenarios/load.hpp"
+#include "scenarios/config/load.hpp"
 
 namespace mite::scenarios {
 namespace {

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <exception>
 
-#include "scenarios/cli.hpp"
-#include "scenarios/load.hpp"
-#include "scenarios/progress.hpp"
+#include "scenarios/cli/cli.hpp"
+#include "scenarios/config/load.hpp"
+#include "scenarios/cli/progress.hpp"
 #include "scenarios/sweep/sweep_runner.hpp"
 
 namespace mite::scenarios {

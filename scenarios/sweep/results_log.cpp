@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "scenarios/output_files.hpp"
+#include "scenarios/run/output_files.hpp"
 
 namespace mite::scenarios {
 namespace {

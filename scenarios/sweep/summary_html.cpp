@@ -3,9 +3,9 @@
 #include <limits>
 #include <map>
 
-#include "scenarios/sweep/html_page.hpp"
+#include "scenarios/report/html_page.hpp"
 #include "scenarios/sweep/summary.hpp"
-#include "scenarios/sweep/svg_plots.hpp"
+#include "scenarios/report/svg_plots.hpp"
 
 namespace mite::scenarios {
 namespace {

@@ -10,10 +10,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenarios/cli.hpp"
-#include "scenarios/load.hpp"
-#include "scenarios/output_files.hpp"
-#include "scenarios/progress.hpp"
+#include "scenarios/cli/cli.hpp"
+#include "scenarios/config/load.hpp"
+#include "scenarios/run/output_files.hpp"
+#include "scenarios/cli/progress.hpp"
 #include "scenarios/sweep/expected_results.hpp"
 #include "scenarios/sweep/results_log.hpp"
 #include "scenarios/sweep/run_plan.hpp"

@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "scenarios/json_reader.hpp"
-#include "scenarios/load.hpp"
+#include "scenarios/config/json_reader.hpp"
+#include "scenarios/config/load.hpp"
 #include "sim/printable.hpp"
 #include "sim/sha256.hpp"
 #include "sim/strict_json.hpp"

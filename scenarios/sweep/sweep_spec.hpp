@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/command.hpp"
+#include "scenarios/cli/command.hpp"
 
 namespace mite::scenarios {
 

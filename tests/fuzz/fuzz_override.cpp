@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "scenarios/load.hpp"
+#include "scenarios/config/load.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 using mite::fuzz::require;

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "scenarios/load.hpp"
+#include "scenarios/config/load.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 using mite::fuzz::require;

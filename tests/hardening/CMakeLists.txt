@@ -2,7 +2,7 @@
 # hostile binary inputs, the fuzz seed corpora.
 if(TARGET mite_scenarios AND TARGET mite_classify AND TARGET mite_navigate)
   mite_add_test(test_hardening
-    SOURCES test_malformed_corpus.cpp test_parser_bounds.cpp test_input_files.cpp test_input_messages.cpp test_numeric_guards.cpp test_soak.cpp test_interrupt.cpp test_output_folder.cpp test_seeds.cpp
+    SOURCES malformed_corpus_test.cpp parser_bounds_test.cpp input_files_test.cpp input_messages_test.cpp numeric_guards_test.cpp soak_test.cpp interrupt_test.cpp output_folder_test.cpp seeds_test.cpp
             ${PROJECT_SOURCE_DIR}/tests/sweep/sweep_test_support.cpp
     LIBS mite_scenarios mite_classify mite_navigate mite_test_support nlohmann_json::nlohmann_json
     LABELS asan-ci)

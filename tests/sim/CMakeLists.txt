@@ -1,3 +1,3 @@
 mite_add_test(test_sim
-  SOURCES test_event_queue.cpp test_random.cpp test_normal_ziggurat.cpp test_trace.cpp test_output_file.cpp test_world.cpp
+  SOURCES event_queue_test.cpp random_test.cpp normal_ziggurat_test.cpp trace_test.cpp output_file_test.cpp world_test.cpp
   LIBS mite_sim)

@@ -1,7 +1,0 @@
-# mite_keypoints: the keypoint-learning command module. `mite train` with a Leaky-SLIPD config
-# renders a scenario's world along a rig's path, trains the mask on ground-truth
-# correspondences (autonomy/navigate) and writes the mask file scenarios load.
-add_library(mite_keypoints
-  slipd_train.cpp
-)
-target_link_libraries(mite_keypoints PUBLIC mite_scenarios mite_navigate mite_render mite_robots)

@@ -1,3 +1,0 @@
-#include "scenarios/cli.hpp"
-
-int main(int argc, char** argv) { return mite::scenarios::run_cli(argc, argv); }
