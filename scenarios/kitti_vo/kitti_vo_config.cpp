@@ -2,11 +2,10 @@
 
 #include <exception>
 
-#include "scenarios/input_files.hpp"
 #include "scenarios/learn/json_document.hpp"
-#include "scenarios/load.hpp"
-#include "scenarios/read_energy.hpp"
-#include "scenarios/read_render.hpp"
+#include "scenarios/config/load.hpp"
+#include "scenarios/config/read_energy.hpp"
+#include "scenarios/config/read_render.hpp"
 #include "sim/sha256.hpp"
 
 namespace mite::scenarios {
@@ -85,7 +84,8 @@ KittiVoConfig load_kitti_vo_file(const std::string& path, const std::vector<std:
     in.height = c.height;
   }
   ObjectReader vo = root.object("visual_odometry");
-  InputFiles files(base_dir.empty() ? fs::path(".") : base_dir);  // a SLIPD mask named by the config
+  // A Leaky-SLIPD mask the config names resolves against its folder, as a scenario's does.
+  InputFiles files(base_dir.empty() ? fs::path(".") : base_dir);
   c.visual_odometry = read_visual_odometry(vo, camera, files, problems);
   vo.finish();
   if (c.visual_odometry.scale_source == ScaleSource::imu)
