@@ -12,13 +12,12 @@ namespace {
 using namespace mite;
 
 void BM_ChargeUsage(benchmark::State& state) {
-  energy::EnergyAccount account(energy::BatteryParams{1000.0});
-  const energy::CostModel prices;
+  energy::EnergyAccount account(energy::CostModel{}, energy::BatteryParams{1000.0});
   const energy::Usage usage = energy::compute_usage("classifier", energy::Precision::int8, 782'368);
   sim::Time now = 0;
   for (auto _ : state) {
     now += 1'000;
-    benchmark::DoNotOptimize(account.charge(now, usage, prices));
+    benchmark::DoNotOptimize(account.charge(now, usage));
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -26,7 +25,7 @@ BENCHMARK(BM_ChargeUsage);
 
 void BM_SetDrawAndPredictDepletion(benchmark::State& state) {
   const auto draws = static_cast<int>(state.range(0));
-  energy::EnergyAccount account(energy::BatteryParams{1000.0});
+  energy::EnergyAccount account(energy::CostModel{}, energy::BatteryParams{1000.0});
   for (int i = 0; i < draws; ++i)
     account.set_draw(0, energy::Category::actuation, "leg" + std::to_string(i), 1e-6 * (i + 1));
   sim::Time now = 0;

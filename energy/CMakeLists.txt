@@ -2,7 +2,6 @@
 # it depends on sim/ only for the Time type and never sees the event queue.
 add_library(mite_energy
   units.cpp
-  format.cpp
   cost_model.cpp
   usage.cpp
   ledger.cpp
@@ -12,4 +11,4 @@ add_library(mite_energy
   series_csv.cpp
   task_tally.cpp
 )
-target_link_libraries(mite_energy PUBLIC mite_sim)
+target_link_libraries(mite_energy PUBLIC mite_kernel)

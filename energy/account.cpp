@@ -5,25 +5,34 @@
 #include <stdexcept>
 
 #include "energy/draw.hpp"
-#include "energy/format.hpp"
+#include "sim/problems.hpp"
 #include "sim/numeric_divergence.hpp"
 
 namespace mite::energy {
 
-std::vector<std::string> validate(const BatteryParams& battery) {
+sim::Problems validate(const BatteryParams& battery) {
   if (!(std::isfinite(battery.capacity_j) && battery.capacity_j >= kMinBatteryCapacityJ &&
         battery.capacity_j <= kMaxBatteryCapacityJ))
-    return {"capacity_j: expected a number in [" + format_double(kMinBatteryCapacityJ) + ", " +
-            format_double(kMaxBatteryCapacityJ) + "] J, got " + format_double(battery.capacity_j)};
+    return {"capacity_j: expected a number in [" + sim::format_number(kMinBatteryCapacityJ) + ", " +
+            sim::format_number(kMaxBatteryCapacityJ) + "] J, got " + sim::format_number(battery.capacity_j)};
   return {};
 }
 
-EnergyAccount::EnergyAccount(const BatteryParams& battery) {
-  const std::vector<std::string> problems = validate(battery);
+EnergyAccount::EnergyAccount(const CostModel& prices) : prices_(prices) {
+  const sim::Problems problems = validate(prices_);
+  if (!problems.empty()) throw std::invalid_argument("prices " + problems.front());
+}
+
+EnergyAccount::EnergyAccount(const CostModel& prices, const BatteryParams& battery) : EnergyAccount(prices) {
+  const sim::Problems problems = validate(battery);
   if (!problems.empty()) throw std::invalid_argument("battery " + problems.front());
   capacity_ = femtojoules_from_joules(battery.capacity_j);
   remaining_ = *capacity_;
 }
+
+Femtojoules EnergyAccount::price(const Usage& usage) const { return energy::price(usage, prices_); }
+
+Femtojoules EnergyAccount::price(const std::vector<Usage>& usages) const { return price_all(usages, prices_); }
 
 void EnergyAccount::require_not_before(sim::Time now) const {
   if (now < booked_until_)
@@ -104,8 +113,8 @@ void EnergyAccount::fire_pending_callbacks() {
 
 void EnergyAccount::set_draw(sim::Time now, Category category, std::string_view component, double watts) {
   const std::string who = std::string(category_name(category)) + "/" + std::string(component);
-  if (!std::isfinite(watts)) throw sim::NumericDivergence(who + ": a constant draw is not finite: " + format_double(watts) + " W");
-  if (watts < 0.0) throw std::invalid_argument(who + ": a constant draw must be >= 0 W, got " + format_double(watts));
+  if (!std::isfinite(watts)) throw sim::NumericDivergence(who + ": a constant draw is not finite: " + sim::format_number(watts) + " W");
+  if (watts < 0.0) throw std::invalid_argument(who + ": a constant draw must be >= 0 W, got " + sim::format_number(watts));
   book_draws_until(now);
   std::pair<Category, std::string> key{category, std::string(component)};
   if (watts == 0.0 || depleted_at_) draws_.erase(key);  // an empty battery supplies no power
@@ -134,21 +143,21 @@ Femtojoules EnergyAccount::book_usage(sim::Time now, const Usage& usage, Femtojo
   return booked;
 }
 
-Femtojoules EnergyAccount::charge(sim::Time now, const Usage& usage, const CostModel& model) {
-  const Femtojoules energy = price(usage, model);
+Femtojoules EnergyAccount::charge(sim::Time now, const Usage& usage) {
+  const Femtojoules energy = price(usage);
   book_draws_until(now);
   const Femtojoules booked = book_usage(now, usage, energy);
   fire_pending_callbacks();
   return booked;
 }
 
-Femtojoules EnergyAccount::charge(sim::Time now, const std::vector<Usage>& usages, const CostModel& model) {
+Femtojoules EnergyAccount::charge(sim::Time now, const std::vector<Usage>& usages) {
   // Priced before anything is booked, so a bad usage leaves the account unchanged.
   std::vector<Femtojoules> energies;
   energies.reserve(usages.size());
   Femtojoules total = 0;
   for (const Usage& usage : usages) {
-    energies.push_back(price(usage, model));
+    energies.push_back(price(usage));
     total = checked_add(total, energies.back());
   }
   book_draws_until(now);

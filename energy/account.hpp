@@ -20,6 +20,7 @@
 #include "energy/ledger.hpp"
 #include "energy/usage.hpp"
 #include "energy/units.hpp"
+#include "sim/problems.hpp"
 #include "sim/time.hpp"
 
 namespace mite::energy {
@@ -35,7 +36,7 @@ struct BatteryParams {
 };
 
 // Problems with `battery`, each starting with the field name; empty if usable.
-std::vector<std::string> validate(const BatteryParams& battery);
+sim::Problems validate(const BatteryParams& battery);
 
 // Cumulative energy at one instant, for the energy-over-time CSV.
 struct EnergySample {
@@ -49,10 +50,11 @@ class EnergyAccount {
  public:
   using DepletionCallback = std::function<void(sim::Time depleted_at)>;
 
-  // An unlimited supply: everything is booked, nothing ever depletes.
-  EnergyAccount() = default;
+  // An unlimited supply at `prices`: everything is booked, nothing ever depletes. The account
+  // prices every charge with them (std::invalid_argument with the problems of validate()).
+  explicit EnergyAccount(const CostModel& prices);
   // A full battery at time 0. Throws std::invalid_argument with the problems of validate().
-  explicit EnergyAccount(const BatteryParams& battery);
+  EnergyAccount(const CostModel& prices, const BatteryParams& battery);
 
   // Every call below takes the current simulated time; it must never decrease
   // (std::invalid_argument otherwise).
@@ -60,11 +62,18 @@ class EnergyAccount {
   // Sets the constant draw of (category, component) to `watts` (finite, >= 0) from `now` on;
   // 0 removes it. Booked in the ledger with unit `ns`. Once depleted, no draw is kept.
   void set_draw(sim::Time now, Category category, std::string_view component, double watts);
-  // Prices `usage` with `model`, books it at `now` and returns the femtojoules booked: its
-  // price, or, for the charge that empties the battery, what was left (its count cut in the
+  // Prices `usage` at the account's prices, books it at `now` and returns the femtojoules booked:
+  // its price, or, for the charge that empties the battery, what was left (its count cut in the
   // same share), and 0 once the battery is empty.
-  Femtojoules charge(sim::Time now, const Usage& usage, const CostModel& model);
-  Femtojoules charge(sim::Time now, const std::vector<Usage>& usages, const CostModel& model);
+  Femtojoules charge(sim::Time now, const Usage& usage);
+  Femtojoules charge(sim::Time now, const std::vector<Usage>& usages);
+
+  // What `usage` costs at the account's prices: the one pricing function that charge() books by
+  // and that a placement's on-board and offload estimates are made with (energy/placement.hpp),
+  // so an estimate is what the charge will be.
+  Femtojoules price(const Usage& usage) const;
+  Femtojoules price(const std::vector<Usage>& usages) const;  // each rounded on its own, as booked
+  const CostModel& prices() const { return prices_; }
   // Books draws up to `now`.
   void advance(sim::Time now);
   // advance(now), then the cumulative totals at `now`.
@@ -107,6 +116,7 @@ class EnergyAccount {
   void fire_pending_callbacks();
   std::vector<double> active_watts() const;
 
+  CostModel prices_;
   Ledger ledger_;
   std::optional<Femtojoules> capacity_;
   Femtojoules remaining_ = 0;

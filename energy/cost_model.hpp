@@ -1,12 +1,13 @@
 #pragma once
 // Every price a robot pays, in one struct. Defaults are those of shared/specs/energy.md; the
 // source of each is in docs/ENERGY.md. Field names are the scenario keys.
-#include <string>
-#include <vector>
+#include "sim/op_counts.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::energy {
 
-enum class Precision { fp32, int8, ternary };
+// MAC precisions are the kernel's (sim/op_counts.hpp): what an algorithm counts is what is priced.
+using sim::Precision;
 
 struct CostModel {
   // pJ per multiply-accumulate at fp32. The paper's target ("shrinking process nodes and
@@ -47,7 +48,7 @@ double mac_price_pj(const CostModel& model, Precision precision);
 // Every problem with `model`, each starting with the field name ("mac_int8_pj: ..."); empty if
 // the model is usable. Prices and powers must be finite and >= 0, the overhead finite and >= 1,
 // the efficiency in (0, 1].
-std::vector<std::string> validate(const CostModel& model);
+sim::Problems validate(const CostModel& model);
 
 // Electrical watts an actuator draws while delivering `mechanical_power_w` (>= 0) of
 // mechanical power: mechanical / efficiency + static draw.

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "energy/format.hpp"
+#include "sim/problems.hpp"
 #include "sim/numeric_divergence.hpp"
 
 namespace mite::energy {
@@ -12,8 +12,8 @@ namespace mite::energy {
 namespace {
 
 void require_valid_watts(double watts) {
-  if (!std::isfinite(watts)) throw sim::NumericDivergence("a constant draw is not finite: " + format_double(watts) + " W");
-  if (watts < 0.0) throw std::invalid_argument("a constant draw must be >= 0 W, got " + format_double(watts));
+  if (!std::isfinite(watts)) throw sim::NumericDivergence("a constant draw is not finite: " + sim::format_number(watts) + " W");
+  if (watts < 0.0) throw std::invalid_argument("a constant draw must be >= 0 W, got " + sim::format_number(watts));
 }
 
 // energy_of_draws, but saturating at `cap` instead of throwing: the search only asks whether a

@@ -3,13 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "energy/format.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::energy {
 
 namespace {
-
-bool positive_finite(double value) { return std::isfinite(value) && value > 0.0; }
 
 sim::Time checked_time_add(sim::Time a, sim::Time b) {
   sim::Time sum = 0;
@@ -18,79 +16,36 @@ sim::Time checked_time_add(sim::Time a, sim::Time b) {
 }
 
 // Air time of a transfer plus its one-way latency; nothing at all if it carries no bits.
-sim::Time transfer_time(std::int64_t bits_on_air, const LinkParams& link) {
+sim::Time transfer_time(std::int64_t bits_on_air, const sim::LinkParams& link) {
   if (bits_on_air == 0) return 0;
-  return checked_time_add(duration_for(bits_on_air, link.bitrate_bps), link.latency);
+  return checked_time_add(sim::duration_for(bits_on_air, link.bitrate_bps), link.latency);
 }
 
-sim::Time compute_time(const ComputeWork& work, const ProcessorParams& processor) {
+sim::Time compute_time(const sim::OpCounts& work, const sim::ProcessorParams& processor) {
   std::int64_t other_ops = 0;
   if (__builtin_add_overflow(work.elementwise_ops, work.comparisons, &other_ops))
     throw std::overflow_error("operation count overflows int64");
-  return checked_time_add(duration_for(work.total_macs(), processor.macs_per_second),
-                          duration_for(other_ops, processor.elementwise_ops_per_second));
+  return checked_time_add(sim::duration_for(work.total_macs(), processor.macs_per_second),
+                          sim::duration_for(other_ops, processor.elementwise_ops_per_second));
 }
 
 }  // namespace
 
-std::vector<std::string> validate(const ProcessorParams& processor) {
-  std::vector<std::string> problems;
-  if (!positive_finite(processor.macs_per_second))
-    problems.push_back("macs_per_second: expected a finite number > 0, got " +
-                       format_double(processor.macs_per_second));
-  if (!positive_finite(processor.elementwise_ops_per_second))
-    problems.push_back("elementwise_ops_per_second: expected a finite number > 0, got " +
-                       format_double(processor.elementwise_ops_per_second));
+sim::Problems validate(const BaseStation& base) {
+  sim::Problems problems;
+  sim::append_nested(problems, "processor", base.processor.validate());
+  sim::append_nested(problems, "prices", validate(base.prices));
   return problems;
 }
 
-std::vector<std::string> validate(const LinkParams& link) {
-  std::vector<std::string> problems;
-  if (!positive_finite(link.bitrate_bps))
-    problems.push_back("bitrate_bps: expected a finite number > 0, got " + format_double(link.bitrate_bps));
-  if (link.header_bits_per_packet < 0)
-    problems.push_back("header_bits_per_packet: expected an integer >= 0, got " +
-                       std::to_string(link.header_bits_per_packet));
-  if (link.payload_bits_per_packet <= 0)
-    problems.push_back("payload_bits_per_packet: expected an integer > 0, got " +
-                       std::to_string(link.payload_bits_per_packet));
-  if (link.latency < 0)
-    problems.push_back("latency: expected >= 0 ns, got " + std::to_string(link.latency));
-  return problems;
-}
-
-std::vector<std::string> validate(const BaseStation& base) {
-  std::vector<std::string> problems;
-  for (const std::string& p : validate(base.processor)) problems.push_back("processor/" + p);
-  for (const std::string& p : validate(base.prices)) problems.push_back("prices/" + p);
-  return problems;
-}
-
-sim::Time duration_for(std::int64_t count, double per_second) {
-  if (count < 0) throw std::invalid_argument("a count of work must be >= 0");
-  if (!positive_finite(per_second)) throw std::invalid_argument("a rate must be finite and > 0");
-  if (count == 0) return 0;
-  if (per_second == std::floor(per_second) && per_second <= 9.0e18) {
-    const auto rate = static_cast<unsigned __int128>(per_second);
-    const unsigned __int128 scaled = static_cast<unsigned __int128>(count) * 1'000'000'000u;
-    const unsigned __int128 ns = (scaled + rate - 1) / rate;
-    if (ns > static_cast<unsigned __int128>(sim::kTimeMax))
-      throw std::overflow_error("duration does not fit in int64 ns");
-    return static_cast<sim::Time>(ns);
-  }
-  const double ns = std::ceil(static_cast<double>(count) * 1e9 / per_second);
-  if (!(ns < 9.2233720368547758e18)) throw std::overflow_error("duration does not fit in int64 ns");
-  return static_cast<sim::Time>(ns);
-}
-
-std::int64_t packets_for(std::int64_t payload_bits, const LinkParams& link) {
+std::int64_t packets_for(std::int64_t payload_bits, const sim::LinkParams& link) {
   if (payload_bits < 0) throw std::invalid_argument("payload bits must be >= 0");
   if (link.payload_bits_per_packet <= 0) throw std::invalid_argument("payload_bits_per_packet must be > 0");
   return payload_bits / link.payload_bits_per_packet +
          (payload_bits % link.payload_bits_per_packet != 0 ? 1 : 0);
 }
 
-std::int64_t frame_bits(std::int64_t payload_bits, const LinkParams& link) {
+std::int64_t frame_bits(std::int64_t payload_bits, const sim::LinkParams& link) {
   std::int64_t headers = 0;
   std::int64_t total = 0;
   if (__builtin_mul_overflow(packets_for(payload_bits, link), link.header_bits_per_packet, &headers) ||
@@ -100,14 +55,13 @@ std::int64_t frame_bits(std::int64_t payload_bits, const LinkParams& link) {
 }
 
 PlacementEstimates estimate_placements(const std::string& component, const TaskWork& work,
-                                       const CostModel& robot_prices,
-                                       const ProcessorParams& robot_processor, const LinkParams& link,
-                                       const BaseStation& base) {
+                                       const EnergyAccount& robot, const sim::ProcessorParams& robot_processor,
+                                       const sim::LinkParams& link, const BaseStation& base) {
   PlacementEstimates out;
 
   OnboardEstimate& onboard = out.onboard;
   onboard.usages = compute_usages(component, work.compute);
-  onboard.energy = price_all(onboard.usages, robot_prices);
+  onboard.energy = robot.price(onboard.usages);
   onboard.latency = compute_time(work.compute, robot_processor);
 
   OffloadEstimate& offload = out.offload;
@@ -115,10 +69,10 @@ PlacementEstimates estimate_placements(const std::string& component, const TaskW
   offload.downlink_packets = packets_for(work.output_bits, link);
   offload.uplink = radio_tx_usage(frame_bits(work.input_bits, link));
   offload.downlink = radio_rx_usage(frame_bits(work.output_bits, link));
-  offload.uplink_energy = price(offload.uplink, robot_prices);
-  offload.downlink_energy = price(offload.downlink, robot_prices);
+  offload.uplink_energy = robot.price(offload.uplink);
+  offload.downlink_energy = robot.price(offload.downlink);
   offload.energy = checked_add(offload.uplink_energy, offload.downlink_energy);
-  offload.uplink_bits_on_air = bits_on_air(offload.uplink.count, robot_prices.networking_overhead);
+  offload.uplink_bits_on_air = bits_on_air(offload.uplink.count, robot.prices().networking_overhead);
   offload.downlink_bits_on_air = bits_on_air(offload.downlink.count, base.prices.networking_overhead);
   offload.uplink_time = transfer_time(offload.uplink_bits_on_air, link);
   offload.remote_compute_time = compute_time(work.compute, base.processor);
@@ -158,11 +112,9 @@ std::optional<PlacementPolicy> policy_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<std::string> validate(const AdaptiveRule& rule) {
-  std::vector<std::string> problems;
-  if (!(rule.min_battery_fraction >= 0.0 && rule.min_battery_fraction <= 1.0))
-    problems.push_back("min_battery_fraction: expected a number in [0, 1], got " +
-                       format_double(rule.min_battery_fraction));
+sim::Problems validate(const AdaptiveRule& rule) {
+  sim::Problems problems;
+  sim::require_in(problems, "min_battery_fraction", rule.min_battery_fraction, 0.0, 1.0);
   if (rule.deadline && *rule.deadline <= 0)
     problems.push_back("deadline: expected > 0 ns, got " + std::to_string(*rule.deadline));
   return problems;

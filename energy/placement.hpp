@@ -9,51 +9,34 @@
 #include <string_view>
 #include <vector>
 
+#include "energy/account.hpp"
 #include "energy/cost_model.hpp"
 #include "energy/usage.hpp"
 #include "energy/units.hpp"
+#include "sim/problems.hpp"
+#include "sim/device_params.hpp"
 #include "sim/time.hpp"
 
 namespace mite::energy {
 
-// A processor's throughput. No defaults: energy/ has no source for one (robots/ does).
-struct ProcessorParams {
-  double macs_per_second = 0.0;             // MACs of any precision per second, > 0
-  double elementwise_ops_per_second = 0.0;  // element-wise ops and comparisons per second, > 0
-};
-
-// A radio link. Defaults are the paper's (1 Mbit/s, its arithmetic counts no header bits) and
-// an IEEE 802.15.4-sized frame (127 bytes = 1016 bits of payload; assumption).
-struct LinkParams {
-  double bitrate_bps = 1e6;                  // bits on the air per second, > 0
-  std::int64_t header_bits_per_packet = 0;   // >= 0, added to every packet
-  std::int64_t payload_bits_per_packet = 1016;  // > 0, payload bits carried per packet
-  sim::Time latency = 0;                     // >= 0, one way, added to every transfer
-};
-
 // The node that computes offloaded work. Its energy is reported, never charged to a robot.
+// Processor and link rates are the kernel's plain data (sim/device_params.hpp), shared with robots/.
 struct BaseStation {
-  ProcessorParams processor;
+  sim::ProcessorParams processor;
   CostModel prices;  // its own prices for MACs and radio bits
 };
 
-std::vector<std::string> validate(const ProcessorParams& processor);
-std::vector<std::string> validate(const LinkParams& link);
 // Problems of the processor and prices, prefixed "processor/" and "prices/".
-std::vector<std::string> validate(const BaseStation& base);
-
-// ns needed for `count` (>= 0) items at `per_second` (> 0) items per second, rounded up to a
-// whole nanosecond (exact integer arithmetic when `per_second` is a whole number).
-sim::Time duration_for(std::int64_t count, double per_second);
+sim::Problems validate(const BaseStation& base);
 
 // Packets needed for `payload_bits`: ceil(payload / payload_bits_per_packet); 0 for 0 bits.
-std::int64_t packets_for(std::int64_t payload_bits, const LinkParams& link);
+std::int64_t packets_for(std::int64_t payload_bits, const sim::LinkParams& link);
 // Payload plus the header bits of every packet: the bits a radio hands to the air.
-std::int64_t frame_bits(std::int64_t payload_bits, const LinkParams& link);
+std::int64_t frame_bits(std::int64_t payload_bits, const sim::LinkParams& link);
 
 // One invocation of a task: its compute work and the bits of its input and of its result.
 struct TaskWork {
-  ComputeWork compute;
+  sim::OpCounts compute;
   std::int64_t input_bits = 0;
   std::int64_t output_bits = 0;
 };
@@ -86,13 +69,14 @@ struct PlacementEstimates {
   OffloadEstimate offload;
 };
 
-// Both placements of one invocation of `work`, compute booked under compute/<component>.
+// Both placements of one invocation of `work`, compute booked under compute/<component>. The
+// robot's side is priced by its account (EnergyAccount::price), the function its charges are
+// booked by, so what a placement is estimated to cost is what charging it books.
 // Sent bits pay the sender's networking overhead, in energy and in air time; received bits are
 // priced as the frame bits that carry them. A direction that carries no bits takes no time.
 PlacementEstimates estimate_placements(const std::string& component, const TaskWork& work,
-                                       const CostModel& robot_prices,
-                                       const ProcessorParams& robot_processor, const LinkParams& link,
-                                       const BaseStation& base);
+                                       const EnergyAccount& robot, const sim::ProcessorParams& robot_processor,
+                                       const sim::LinkParams& link, const BaseStation& base);
 
 enum class PlacementPolicy { onboard, offload, adaptive };
 enum class Placement { onboard, offload };
@@ -111,7 +95,7 @@ struct AdaptiveRule {
   std::optional<sim::Time> deadline;    // > 0 if set: the latest acceptable offload latency
   bool offload_only_if_cheaper = false;
 };
-std::vector<std::string> validate(const AdaptiveRule& rule);
+sim::Problems validate(const AdaptiveRule& rule);
 
 // What the robot knows when it decides.
 struct PlacementConditions {

@@ -1,6 +1,6 @@
 #include "energy/series_csv.hpp"
 
-#include "energy/format.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::energy {
 
@@ -11,10 +11,10 @@ std::string energy_csv_header() {
 }
 
 std::string energy_csv_row(const EnergySample& sample) {
-  std::string line = std::to_string(sample.time) + ',' + format_double(sim::to_seconds(sample.time));
-  for (Femtojoules fj : sample.by_category) line.append(",").append(format_double(joules_from_femtojoules(fj)));
-  line.append(",").append(format_double(joules_from_femtojoules(sample.total))).append(",");
-  if (sample.battery_remaining) line.append(format_double(joules_from_femtojoules(*sample.battery_remaining)));
+  std::string line = std::to_string(sample.time) + ',' + sim::format_number(sim::to_seconds(sample.time));
+  for (Femtojoules fj : sample.by_category) line.append(",").append(sim::format_number(joules_from_femtojoules(fj)));
+  line.append(",").append(sim::format_number(joules_from_femtojoules(sample.total))).append(",");
+  if (sample.battery_remaining) line.append(sim::format_number(joules_from_femtojoules(*sample.battery_remaining)));
   return line + '\n';
 }
 

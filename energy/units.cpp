@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "energy/format.hpp"
+#include "sim/problems.hpp"
 #include "sim/numeric_divergence.hpp"
 
 namespace mite::energy {
@@ -13,9 +13,9 @@ namespace mite::energy {
 Femtojoules round_to_femtojoules(double femtojoules) {
   // 2^63 is exactly representable; anything at or beyond it does not fit.
   constexpr double kLimit = 9.2233720368547758e18;
-  if (!std::isfinite(femtojoules)) throw sim::NumericDivergence("energy of " + format_double(femtojoules) + " fJ is not finite");
+  if (!std::isfinite(femtojoules)) throw sim::NumericDivergence("energy of " + sim::format_number(femtojoules) + " fJ is not finite");
   if (femtojoules >= kLimit || femtojoules <= -kLimit)
-    throw std::overflow_error("energy of " + format_double(femtojoules) +
+    throw std::overflow_error("energy of " + sim::format_number(femtojoules) +
                               " fJ does not fit in int64 femtojoules (|E| < 9223 J)");
   return static_cast<Femtojoules>(std::round(femtojoules));
 }

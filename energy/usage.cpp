@@ -122,26 +122,7 @@ Usage mechanical_work_usage(std::string component, double work_j) {
                femtojoules_from_joules(work_j)};
 }
 
-std::int64_t ComputeWork::total_macs() const {
-  std::int64_t total = 0;
-  if (__builtin_add_overflow(macs_fp32, macs_int8, &total) ||
-      __builtin_add_overflow(total, macs_ternary, &total))
-    throw std::overflow_error("MAC count overflows int64");
-  return total;
-}
-
-ComputeWork& ComputeWork::operator+=(const ComputeWork& other) {
-  ComputeWork sum;
-  if (__builtin_add_overflow(macs_fp32, other.macs_fp32, &sum.macs_fp32) ||
-      __builtin_add_overflow(macs_int8, other.macs_int8, &sum.macs_int8) ||
-      __builtin_add_overflow(macs_ternary, other.macs_ternary, &sum.macs_ternary) ||
-      __builtin_add_overflow(elementwise_ops, other.elementwise_ops, &sum.elementwise_ops) ||
-      __builtin_add_overflow(comparisons, other.comparisons, &sum.comparisons))
-    throw std::overflow_error("compute work overflows int64");
-  return *this = sum;
-}
-
-std::vector<Usage> compute_usages(const std::string& component, const ComputeWork& work) {
+std::vector<Usage> compute_usages(const std::string& component, const sim::OpCounts& work) {
   std::vector<Usage> usages;
   if (work.macs_fp32 != 0) usages.push_back(compute_usage(component, Precision::fp32, work.macs_fp32));
   if (work.macs_int8 != 0) usages.push_back(compute_usage(component, Precision::int8, work.macs_int8));

@@ -9,6 +9,7 @@
 
 #include "energy/cost_model.hpp"
 #include "energy/units.hpp"
+#include "sim/op_counts.hpp"
 
 namespace mite::energy {
 
@@ -68,22 +69,9 @@ Usage radio_rx_usage(std::int64_t bits_received);   // component "rx"
 // Positive mechanical work in joules, stored as the nearest femtojoule.
 Usage mechanical_work_usage(std::string component, double work_j);
 
-// MACs by precision, element-wise ops and comparisons: the work of one compute invocation.
-struct ComputeWork {
-  std::int64_t macs_fp32 = 0;
-  std::int64_t macs_int8 = 0;
-  std::int64_t macs_ternary = 0;
-  std::int64_t elementwise_ops = 0;
-  std::int64_t comparisons = 0;
-
-  std::int64_t total_macs() const;
-  // Adds `other` count by count; std::overflow_error (and no change) on overflow.
-  ComputeWork& operator+=(const ComputeWork& other);
-};
-
 // One usage per non-zero count of `work`, in the order fp32, int8, ternary, element-wise,
 // comparison.
-std::vector<Usage> compute_usages(const std::string& component, const ComputeWork& work);
+std::vector<Usage> compute_usages(const std::string& component, const sim::OpCounts& work);
 
 // Sum of the prices of `usages`, each rounded on its own (as the ledger books them).
 Femtojoules price_all(const std::vector<Usage>& usages, const CostModel& model);

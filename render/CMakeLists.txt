@@ -1,7 +1,6 @@
 # mite_render: offscreen OSMesa rendering of plain Scene descriptions, the pinhole camera,
 # sensor noise and image I/O (see docs/RENDERING.md).
 add_library(mite_render
-  problems.cpp
   image.cpp
   camera.cpp
   scene.cpp
@@ -18,7 +17,7 @@ add_library(mite_render
 )
 target_include_directories(mite_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mite_render
-  PUBLIC mite_sim Eigen3::Eigen
+  PUBLIC mite_kernel Eigen3::Eigen
   PRIVATE PkgConfig::OSMESA ${MITE_OPENCV_LIBS} mite_image_codecs)
 
 # Image files through a module loaded on first use (image_codecs.hpp says why): the module is
@@ -30,7 +29,7 @@ set_target_properties(mite_image_codecs_module PROPERTIES CXX_VISIBILITY_PRESET 
 # (render, navigate's KITTI frames) links this library, and it needs only sim.
 add_library(mite_image_codecs STATIC image_codecs.cpp image_header.cpp)
 target_include_directories(mite_image_codecs PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mite_image_codecs PUBLIC opencv_core mite_sim PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(mite_image_codecs PUBLIC opencv_core mite_kernel PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(mite_image_codecs PRIVATE MITE_IMAGE_CODECS_MODULE="$<TARGET_FILE:mite_image_codecs_module>")
 add_dependencies(mite_image_codecs mite_image_codecs_module)
 

@@ -5,29 +5,29 @@
 
 namespace mite::render {
 
-Problems PinholeIntrinsics::validate() const {
-  Problems problems;
-  check_int_range(problems, "width", width, 1, kMaxImageSide);
-  check_int_range(problems, "height", height, 1, kMaxImageSide);
-  check_number_above(problems, "fx", fx, 0.0);
-  check_number_above(problems, "fy", fy, 0.0);
-  check_finite(problems, "cx", cx);
-  check_finite(problems, "cy", cy);
+sim::Problems PinholeIntrinsics::validate() const {
+  sim::Problems problems;
+  sim::require_int_in(problems, "width", width, 1, kMaxImageSide);
+  sim::require_int_in(problems, "height", height, 1, kMaxImageSide);
+  sim::require_above(problems, "fx", fx, 0.0);
+  sim::require_above(problems, "fy", fy, 0.0);
+  sim::require_finite(problems, "cx", cx);
+  sim::require_finite(problems, "cy", cy);
   return problems;
 }
 
-Problems FieldOfView::validate() const {
-  Problems problems;
-  check_int_range(problems, "width", width, 1, kMaxImageSide);
-  check_int_range(problems, "height", height, 1, kMaxImageSide);
+sim::Problems FieldOfView::validate() const {
+  sim::Problems problems;
+  sim::require_int_in(problems, "width", width, 1, kMaxImageSide);
+  sim::require_int_in(problems, "height", height, 1, kMaxImageSide);
   if (!(horizontal_deg > 0.0 && horizontal_deg < 180.0))
     problems.push_back("horizontal_deg: expected a number in (0, 180), got " +
-                       format_number(horizontal_deg));
+                       sim::format_number(horizontal_deg));
   return problems;
 }
 
 PinholeIntrinsics intrinsics_from_fov(const FieldOfView& fov) {
-  throw_if_any(fov.validate(), "field of view");
+  sim::throw_if_any(fov.validate(), "field of view");
   const double half_angle = fov.horizontal_deg * std::numbers::pi / 360.0;
   // The image spans width pixels edge to edge, i.e. width / 2 pixels either side of centre.
   const double focal = 0.5 * fov.width / std::tan(half_angle);
@@ -35,12 +35,12 @@ PinholeIntrinsics intrinsics_from_fov(const FieldOfView& fov) {
                            0.5 * (fov.height - 1)};
 }
 
-Problems CameraParams::validate() const {
-  Problems problems;
-  append_nested(problems, "intrinsics", intrinsics.validate());
-  check_number_above(problems, "near_m", near_m, 0.0);
+sim::Problems CameraParams::validate() const {
+  sim::Problems problems;
+  sim::append_nested(problems, "intrinsics", intrinsics.validate());
+  sim::require_above(problems, "near_m", near_m, 0.0);
   if (std::isfinite(near_m) && near_m > 0.0)
-    check_number_above(problems, "far_m", far_m, near_m);
+    sim::require_above(problems, "far_m", far_m, near_m);
   return problems;
 }
 

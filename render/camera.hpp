@@ -15,7 +15,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "render/problems.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::render {
 
@@ -29,7 +29,7 @@ struct PinholeIntrinsics {
   double cx = 63.5;  // principal point column
   double cy = 63.5;  // principal point row
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // Intrinsics from a horizontal field of view with square pixels and a centred principal point.
@@ -38,7 +38,7 @@ struct FieldOfView {
   int height = 128;
   double horizontal_deg = 90.0;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 // Throws std::invalid_argument (naming the field) if `fov` is invalid.
 PinholeIntrinsics intrinsics_from_fov(const FieldOfView& fov);
@@ -48,7 +48,7 @@ struct CameraParams {
   double near_m = 0.005;  // nearest visible depth along the viewing direction
   double far_m = 50.0;    // farthest visible depth
 
-  Problems validate() const;  // intrinsics' problems are prefixed "intrinsics/"
+  sim::Problems validate() const;  // intrinsics' problems are prefixed "intrinsics/"
 };
 
 // Rotation taking optical-frame vectors to camera-body-frame vectors (see the convention above).

@@ -2,16 +2,16 @@
 
 namespace mite::render {
 
-Problems CameraConfig::validate() const {
-  Problems problems;
-  append_nested(problems, "camera", camera.validate());
-  append_nested(problems, "noise", noise.validate());
+sim::Problems CameraConfig::validate() const {
+  sim::Problems problems;
+  sim::append_nested(problems, "camera", camera.validate());
+  sim::append_nested(problems, "noise", noise.validate());
   return problems;
 }
 
 CameraState start_camera(const CameraConfig& config, std::uint64_t seed,
                          std::string_view stream_prefix) {
-  throw_if_any(config.validate(), "camera config");
+  sim::throw_if_any(config.validate(), "camera config");
   const std::string prefix(stream_prefix);
   sim::RandomStream pattern_stream(seed, prefix + "/fixed_pattern");
   return CameraState{start_noise(config.camera.intrinsics.width, config.camera.intrinsics.height,

@@ -16,7 +16,7 @@ struct CameraConfig {
   CameraParams camera;
   NoiseParams noise;
 
-  Problems validate() const;  // prefixed "camera/" and "noise/"
+  sim::Problems validate() const;  // prefixed "camera/" and "noise/"
 };
 
 // Per-camera state carried between exposures.

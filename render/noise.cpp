@@ -54,11 +54,11 @@ void check_grey(const Image& image) {
 
 }  // namespace
 
-Problems RandomWalkParams::validate() const {
-  Problems problems;
-  check_number_range(problems, "limit", limit, 0.0, 255.0);
+sim::Problems RandomWalkParams::validate() const {
+  sim::Problems problems;
+  sim::require_in(problems, "limit", limit, 0.0, 255.0);
   if (limit >= 0.0 && limit <= 255.0)
-    check_number_range(problems, "initial_sigma", initial_sigma, 0.0, limit);
+    sim::require_in(problems, "initial_sigma", initial_sigma, 0.0, limit);
   return problems;
 }
 
@@ -73,19 +73,19 @@ double step_random_walk(RandomWalkState& state, const RandomWalkParams& params,
   return state.sigma;
 }
 
-Problems NoiseParams::validate() const {
-  Problems problems;
-  check_number_range(problems, "gaussian_sigma", gaussian_sigma, 0.0, 255.0);
-  append_nested(problems, "random_walk", random_walk.validate());
-  check_number_range(problems, "electrons_per_level", electrons_per_level, 0.0, 1e9);
-  check_number_range(problems, "fixed_offset_sigma", fixed_offset_sigma, 0.0, 255.0);
-  check_number_range(problems, "fixed_gain_sigma", fixed_gain_sigma, 0.0, 1.0);
+sim::Problems NoiseParams::validate() const {
+  sim::Problems problems;
+  sim::require_in(problems, "gaussian_sigma", gaussian_sigma, 0.0, 255.0);
+  sim::append_nested(problems, "random_walk", random_walk.validate());
+  sim::require_in(problems, "electrons_per_level", electrons_per_level, 0.0, 1e9);
+  sim::require_in(problems, "fixed_offset_sigma", fixed_offset_sigma, 0.0, 255.0);
+  sim::require_in(problems, "fixed_gain_sigma", fixed_gain_sigma, 0.0, 1.0);
   return problems;
 }
 
 FixedPattern make_fixed_pattern(int width, int height, const NoiseParams& params,
                                 sim::RandomStream& stream) {
-  throw_if_any(params.validate(), "noise");
+  sim::throw_if_any(params.validate(), "noise");
   FixedPattern pattern{width, height, {}, {}};
   const std::size_t count = static_cast<std::size_t>(width) * height;
   pattern.offset.resize(count);
@@ -99,7 +99,7 @@ FixedPattern make_fixed_pattern(int width, int height, const NoiseParams& params
 
 NoiseState start_noise(int width, int height, const NoiseParams& params,
                        sim::RandomStream& pattern_stream) {
-  throw_if_any(params.validate(), "noise");
+  sim::throw_if_any(params.validate(), "noise");
   NoiseState state;
   state.walk = start_random_walk(params.random_walk);
   if (params.fixed_pattern_enabled())
@@ -137,7 +137,7 @@ void add_gaussian_noise(Image& image, double sigma, sim::RandomStream& stream, N
   check_grey(image);
   if (!(sigma >= 0.0 && std::isfinite(sigma)))
     throw std::invalid_argument("noise: gaussian_sigma: expected a number >= 0, got " +
-                                format_number(sigma));
+                                sim::format_number(sigma));
   add_normals(image, sigma, sampler, stream);
 }
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "render/image.hpp"
-#include "render/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::render {
@@ -20,7 +20,7 @@ struct RandomWalkParams {
   double initial_sigma = 0.0;  // grey levels, in [0, limit]
   double limit = 30.0;         // L; the paper uses 15, 30, 45
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct RandomWalkState {
@@ -51,7 +51,7 @@ struct NoiseParams {
   double fixed_offset_sigma = 0.0;
   double fixed_gain_sigma = 0.0;
 
-  Problems validate() const;  // random walk problems are prefixed "random_walk/"
+  sim::Problems validate() const;  // random walk problems are prefixed "random_walk/"
   bool fixed_pattern_enabled() const { return fixed_offset_sigma > 0.0 || fixed_gain_sigma > 0.0; }
 };
 

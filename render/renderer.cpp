@@ -266,8 +266,8 @@ void set_label_state() {
 }
 
 void check_inputs(const Scene& scene, const CameraParams& camera) {
-  throw_if_any(camera.validate(), "render: camera");
-  throw_if_any(scene.validate(), "render: scene");
+  sim::throw_if_any(camera.validate(), "render: camera");
+  sim::throw_if_any(scene.validate(), "render: scene");
   if (scene.primitives.size() >= (1u << 24))
     throw std::invalid_argument("render: scene: more than 2^24 - 1 primitives");
 }

@@ -7,11 +7,11 @@ namespace mite::render {
 
 namespace {
 
-void check_positive_dimension(Problems& problems, const char* axis, double value) {
-  check_number_above(problems, std::string("dimensions/") + axis, value, 0.0);
+void check_positive_dimension(sim::Problems& problems, const char* axis, double value) {
+  sim::require_above(problems, std::string("dimensions/") + axis, value, 0.0);
 }
 
-void check_pose(Problems& problems, const Eigen::Isometry3d& pose) {
+void check_pose(sim::Problems& problems, const Eigen::Isometry3d& pose) {
   if (!pose.matrix().allFinite()) {
     problems.push_back("world_from_object: expected finite numbers");
     return;
@@ -23,21 +23,21 @@ void check_pose(Problems& problems, const Eigen::Isometry3d& pose) {
     problems.push_back("world_from_object: expected a rotation (orthonormal, determinant +1)");
 }
 
-Problems validate_material(const Material& material, std::size_t texture_count) {
-  Problems problems;
+sim::Problems validate_material(const Material& material, std::size_t texture_count) {
+  sim::Problems problems;
   const char* channel_names[] = {"colour/0", "colour/1", "colour/2"};
   for (int c = 0; c < 3; ++c)
-    check_number_range(problems, channel_names[c], material.colour[c], 0.0, 1.0);
-  check_int_range(problems, "texture", material.texture, -1,
+    sim::require_in(problems, channel_names[c], material.colour[c], 0.0, 1.0);
+  sim::require_int_in(problems, "texture", material.texture, -1,
                   static_cast<long long>(texture_count) - 1);
-  check_number_range(problems, "texture_period_m", material.texture_period_m, 0.0, 1e6);
+  sim::require_in(problems, "texture_period_m", material.texture_period_m, 0.0, 1e6);
   return problems;
 }
 
 }  // namespace
 
-Problems Primitive::validate(std::size_t texture_count) const {
-  Problems problems;
+sim::Problems Primitive::validate(std::size_t texture_count) const {
+  sim::Problems problems;
   check_pose(problems, world_from_object);
   switch (shape) {
     case Shape::box:
@@ -54,7 +54,7 @@ Problems Primitive::validate(std::size_t texture_count) const {
       break;
     case Shape::capsule:
       check_positive_dimension(problems, "0", dimensions.x());
-      check_number_range(problems, "dimensions/2", dimensions.z(), 0.0, 1e6);
+      sim::require_in(problems, "dimensions/2", dimensions.z(), 0.0, 1e6);
       break;
     case Shape::card:
       check_positive_dimension(problems, "1", dimensions.y());
@@ -65,27 +65,27 @@ Problems Primitive::validate(std::size_t texture_count) const {
       check_positive_dimension(problems, "1", dimensions.y());
       break;
   }
-  const Problems material_problems = validate_material(material, texture_count);
-  if (!material_problems.empty()) append_nested(problems, "material", material_problems);
+  const sim::Problems material_problems = validate_material(material, texture_count);
+  if (!material_problems.empty()) sim::append_nested(problems, "material", material_problems);
   return problems;
 }
 
-Problems Lighting::validate() const {
-  Problems problems;
+sim::Problems Lighting::validate() const {
+  sim::Problems problems;
   if (!direction_to_light.allFinite() || direction_to_light.norm() == 0.0)
     problems.push_back("direction_to_light: expected a finite non-zero vector");
-  check_number_range(problems, "ambient", ambient, 0.0, 1.0);
-  check_number_range(problems, "diffuse", diffuse, 0.0, 1.0);
+  sim::require_in(problems, "ambient", ambient, 0.0, 1.0);
+  sim::require_in(problems, "diffuse", diffuse, 0.0, 1.0);
   return problems;
 }
 
 namespace {
-Problems validate_texture(const Image& texture) {
-  Problems problems;
+sim::Problems validate_texture(const Image& texture) {
+  sim::Problems problems;
   if (texture.channels != 1 && texture.channels != 3)
     problems.push_back("channels: expected 1 or 3, got " + std::to_string(texture.channels));
-  check_int_range(problems, "width", texture.width, 1, 8192);
-  check_int_range(problems, "height", texture.height, 1, 8192);
+  sim::require_int_in(problems, "width", texture.width, 1, 8192);
+  sim::require_int_in(problems, "height", texture.height, 1, 8192);
   if (problems.empty() && texture.pixels.size() != static_cast<std::size_t>(texture.width) *
                                                         texture.height * texture.channels)
     problems.push_back("pixels: size does not match width x height x channels");
@@ -94,24 +94,24 @@ Problems validate_texture(const Image& texture) {
 }  // namespace
 
 // Runs before every frame, so the names of entries are only built when something is wrong.
-Problems Scene::validate() const {
-  Problems problems;
+sim::Problems Scene::validate() const {
+  sim::Problems problems;
   for (std::size_t i = 0; i < primitives.size(); ++i) {
-    const Problems inner = primitives[i].validate(textures.size());
-    if (!inner.empty()) append_nested(problems, "primitives/" + std::to_string(i), inner);
+    const sim::Problems inner = primitives[i].validate(textures.size());
+    if (!inner.empty()) sim::append_nested(problems, "primitives/" + std::to_string(i), inner);
   }
   for (std::size_t i = 0; i < textures.size(); ++i) {
     if (textures[i] == nullptr) {
       problems.push_back("textures/" + std::to_string(i) + ": expected an image, got none");
       continue;
     }
-    const Problems inner = validate_texture(*textures[i]);
-    if (!inner.empty()) append_nested(problems, "textures/" + std::to_string(i), inner);
+    const sim::Problems inner = validate_texture(*textures[i]);
+    if (!inner.empty()) sim::append_nested(problems, "textures/" + std::to_string(i), inner);
   }
-  append_nested(problems, "lighting", lighting.validate());
+  sim::append_nested(problems, "lighting", lighting.validate());
   for (int c = 0; c < 3; ++c)
     if (!(background[c] >= 0.0f && background[c] <= 1.0f))
-      check_number_range(problems, "background/" + std::to_string(c), background[c], 0.0, 1.0);
+      sim::require_in(problems, "background/" + std::to_string(c), background[c], 0.0, 1.0);
   return problems;
 }
 

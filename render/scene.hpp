@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "render/image.hpp"
-#include "render/problems.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::render {
 
@@ -39,7 +39,7 @@ struct Primitive {
   std::uint32_t object_id = 0;  // 0 is reserved for "no object" in the label image
   std::uint32_t class_id = 0;   // 0 is reserved for "no class"
 
-  Problems validate(std::size_t texture_count) const;
+  sim::Problems validate(std::size_t texture_count) const;
 };
 
 // One directional light plus ambient, evaluated per vertex (Gouraud) by fixed-function GL:
@@ -49,7 +49,7 @@ struct Lighting {
   double ambient = 0.35;
   double diffuse = 0.65;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct Scene {
@@ -62,7 +62,7 @@ struct Scene {
   Eigen::Vector3f background{0.55f, 0.6f, 0.65f};  // colour where no primitive is seen
 
   // Problems name the offending entry: "primitives/3/dimensions: ...", "textures/0: ...".
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // Builders that fill the shape-specific meaning of `dimensions`.

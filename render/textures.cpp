@@ -8,22 +8,22 @@ namespace mite::render {
 
 namespace {
 
-void check_size(Problems& problems, int width, int height) {
-  check_int_range(problems, "width", width, 1, 8192);
-  check_int_range(problems, "height", height, 1, 8192);
+void check_size(sim::Problems& problems, int width, int height) {
+  sim::require_int_in(problems, "width", width, 1, 8192);
+  sim::require_int_in(problems, "height", height, 1, 8192);
 }
 
-void check_period(Problems& problems, const char* field, int period, int width, int height) {
-  check_int_range(problems, field, period, 1, 8192);
+void check_period(sim::Problems& problems, const char* field, int period, int width, int height) {
+  sim::require_int_in(problems, field, period, 1, 8192);
   if (period >= 1 && (width % period != 0 || height % period != 0))
     problems.push_back(std::string(field) + ": expected a divisor of width and height, got " +
                        std::to_string(period));
 }
 
-void check_grey_pair(Problems& problems, const char* low_name, int low, const char* high_name,
+void check_grey_pair(sim::Problems& problems, const char* low_name, int low, const char* high_name,
                      int high) {
-  check_int_range(problems, low_name, low, 0, 255);
-  check_int_range(problems, high_name, high, 0, 255);
+  sim::require_int_in(problems, low_name, low, 0, 255);
+  sim::require_int_in(problems, high_name, high, 0, 255);
   if (low > high)
     problems.push_back(std::string(high_name) + ": expected >= " + low_name + " (" +
                        std::to_string(low) + "), got " + std::to_string(high));
@@ -38,18 +38,18 @@ double smoothstep(double t) { return t * t * (3.0 - 2.0 * t); }
 
 }  // namespace
 
-Problems ValueNoiseParams::validate() const {
-  Problems problems;
+sim::Problems ValueNoiseParams::validate() const {
+  sim::Problems problems;
   check_size(problems, width, height);
   check_period(problems, "cell_px", cell_px, width, height);
-  check_int_range(problems, "octaves", octaves, 1, 16);
-  check_number_range(problems, "persistence", persistence, 0.0, 1.0);
+  sim::require_int_in(problems, "octaves", octaves, 1, 16);
+  sim::require_in(problems, "persistence", persistence, 0.0, 1.0);
   check_grey_pair(problems, "low", low, "high", high);
   return problems;
 }
 
 Image value_noise(const ValueNoiseParams& params, sim::RandomStream& stream) {
-  throw_if_any(params.validate(), "value_noise");
+  sim::throw_if_any(params.validate(), "value_noise");
   std::vector<double> sum(static_cast<std::size_t>(params.width) * params.height, 0.0);
   double amplitude = 1.0;
   double total_amplitude = 0.0;
@@ -85,8 +85,8 @@ Image value_noise(const ValueNoiseParams& params, sim::RandomStream& stream) {
   return image;
 }
 
-Problems RandomTilesParams::validate() const {
-  Problems problems;
+sim::Problems RandomTilesParams::validate() const {
+  sim::Problems problems;
   check_size(problems, width, height);
   check_period(problems, "tile_px", tile_px, width, height);
   check_grey_pair(problems, "low", low, "high", high);
@@ -94,7 +94,7 @@ Problems RandomTilesParams::validate() const {
 }
 
 Image random_tiles(const RandomTilesParams& params, sim::RandomStream& stream) {
-  throw_if_any(params.validate(), "random_tiles");
+  sim::throw_if_any(params.validate(), "random_tiles");
   const int tiles_x = params.width / params.tile_px;
   const int tiles_y = params.height / params.tile_px;
   std::vector<std::uint8_t> levels(static_cast<std::size_t>(tiles_x) * tiles_y);
@@ -106,20 +106,20 @@ Image random_tiles(const RandomTilesParams& params, sim::RandomStream& stream) {
   return image;
 }
 
-Problems CheckerParams::validate() const {
-  Problems problems;
+sim::Problems CheckerParams::validate() const {
+  sim::Problems problems;
   check_size(problems, width, height);
-  check_int_range(problems, "square_px", square_px, 1, 8192);
+  sim::require_int_in(problems, "square_px", square_px, 1, 8192);
   if (square_px >= 1 && (width % (2 * square_px) != 0 || height % (2 * square_px) != 0))
     problems.push_back("square_px: expected width and height to be multiples of 2 x square_px, got " +
                        std::to_string(square_px));
-  check_int_range(problems, "dark", dark, 0, 255);
-  check_int_range(problems, "light", light, 0, 255);
+  sim::require_int_in(problems, "dark", dark, 0, 255);
+  sim::require_int_in(problems, "light", light, 0, 255);
   return problems;
 }
 
 Image checker(const CheckerParams& params) {
-  throw_if_any(params.validate(), "checker");
+  sim::throw_if_any(params.validate(), "checker");
   Image image = make_image(params.width, params.height, 1);
   for (int y = 0; y < params.height; ++y)
     for (int x = 0; x < params.width; ++x)
@@ -128,22 +128,22 @@ Image checker(const CheckerParams& params) {
   return image;
 }
 
-Problems StripesParams::validate() const {
-  Problems problems;
+sim::Problems StripesParams::validate() const {
+  sim::Problems problems;
   check_size(problems, width, height);
-  check_int_range(problems, "period_px", period_px, 2, 8192);
+  sim::require_int_in(problems, "period_px", period_px, 2, 8192);
   const int along = vertical ? width : height;
   if (period_px >= 2 && along % period_px != 0)
     problems.push_back(std::string("period_px: expected a divisor of ") +
                        (vertical ? "width" : "height") + ", got " + std::to_string(period_px));
-  check_number_range(problems, "duty", duty, 0.0, 1.0);
-  check_int_range(problems, "dark", dark, 0, 255);
-  check_int_range(problems, "light", light, 0, 255);
+  sim::require_in(problems, "duty", duty, 0.0, 1.0);
+  sim::require_int_in(problems, "dark", dark, 0, 255);
+  sim::require_int_in(problems, "light", light, 0, 255);
   return problems;
 }
 
 Image stripes(const StripesParams& params) {
-  throw_if_any(params.validate(), "stripes");
+  sim::throw_if_any(params.validate(), "stripes");
   const int light_px = static_cast<int>(std::floor(params.duty * params.period_px + 0.5));
   Image image = make_image(params.width, params.height, 1);
   for (int y = 0; y < params.height; ++y)
@@ -159,20 +159,20 @@ Image blend(const Image& a, const Image& b, double weight_of_b) {
     throw std::invalid_argument("blend: images differ in size or channels");
   if (!(weight_of_b >= 0.0 && weight_of_b <= 1.0))
     throw std::invalid_argument("blend: weight_of_b: expected a number in [0, 1], got " +
-                                format_number(weight_of_b));
+                                sim::format_number(weight_of_b));
   Image mixed = a;
   for (std::size_t i = 0; i < mixed.pixels.size(); ++i)
     mixed.pixels[i] = to_grey((1.0 - weight_of_b) * a.pixels[i] + weight_of_b * b.pixels[i]);
   return mixed;
 }
 
-Problems TextureSpec::validate() const {
-  Problems problems;
+sim::Problems TextureSpec::validate() const {
+  sim::Problems problems;
   switch (kind) {
-    case TextureKind::value_noise: append_nested(problems, "value_noise", value_noise.validate()); break;
-    case TextureKind::random_tiles: append_nested(problems, "random_tiles", random_tiles.validate()); break;
-    case TextureKind::checker: append_nested(problems, "checker", checker.validate()); break;
-    case TextureKind::stripes: append_nested(problems, "stripes", stripes.validate()); break;
+    case TextureKind::value_noise: sim::append_nested(problems, "value_noise", value_noise.validate()); break;
+    case TextureKind::random_tiles: sim::append_nested(problems, "random_tiles", random_tiles.validate()); break;
+    case TextureKind::checker: sim::append_nested(problems, "checker", checker.validate()); break;
+    case TextureKind::stripes: sim::append_nested(problems, "stripes", stripes.validate()); break;
     case TextureKind::file:
       if (file.empty()) problems.push_back("file: expected a file name, got an empty one");
       break;
@@ -181,7 +181,7 @@ Problems TextureSpec::validate() const {
 }
 
 Image make_texture(const TextureSpec& spec, sim::RandomStream& stream) {
-  throw_if_any(spec.validate(), "texture");
+  sim::throw_if_any(spec.validate(), "texture");
   switch (spec.kind) {
     case TextureKind::value_noise: return value_noise(spec.value_noise, stream);
     case TextureKind::random_tiles: return random_tiles(spec.random_tiles, stream);

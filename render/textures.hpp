@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "render/image.hpp"
-#include "render/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::render {
@@ -19,7 +19,7 @@ struct ValueNoiseParams {
   int low = 40;              // grey level of the darkest possible value
   int high = 215;            // grey level of the brightest possible value
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 Image value_noise(const ValueNoiseParams& params, sim::RandomStream& stream);
 
@@ -32,7 +32,7 @@ struct RandomTilesParams {
   int low = 30;
   int high = 225;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 Image random_tiles(const RandomTilesParams& params, sim::RandomStream& stream);
 
@@ -44,7 +44,7 @@ struct CheckerParams {
   int dark = 40;
   int light = 215;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 Image checker(const CheckerParams& params);
 
@@ -57,7 +57,7 @@ struct StripesParams {
   int dark = 40;
   int light = 215;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 Image stripes(const StripesParams& params);
 
@@ -76,7 +76,7 @@ struct TextureSpec {
   std::filesystem::path file;  // read as grey; errors name the file
 
   // Only the parameters of `kind` are checked, prefixed with its name ("checker/square_px").
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // Makes the texture; generators that need randomness draw from `stream`. Throws

@@ -1,7 +1,6 @@
 # mite_robots: robot kinds (walker, quadrotor, rig), their sensors and devices. Depends on sim/
 # only: robots count what they do (mechanical work, bits), energy/ prices it.
 add_library(mite_robots
-  problems.cpp
   oscillator.cpp
   walker.cpp
   pid.cpp
@@ -16,4 +15,4 @@ add_library(mite_robots
   shared_channel.cpp
   devices.cpp
 )
-target_link_libraries(mite_robots PUBLIC mite_sim)
+target_link_libraries(mite_robots PUBLIC mite_world)

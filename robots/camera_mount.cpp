@@ -2,13 +2,13 @@
 
 namespace mite::robots {
 
-Problems CameraMount::validate() const {
-  Problems problems;
+sim::Problems CameraMount::validate() const {
+  sim::Problems problems;
   // A mount a metre off the body is a typo, not a design.
-  for (int k = 0; k < 3; ++k) require_in(problems, "position_m/" + std::to_string(k), position_m[k], -1.0, 1.0);
-  require_finite(problems, "yaw_rad", yaw_rad);
-  require_finite(problems, "pitch_rad", pitch_rad);
-  require_finite(problems, "roll_rad", roll_rad);
+  for (int k = 0; k < 3; ++k) sim::require_in(problems, "position_m/" + std::to_string(k), position_m[k], -1.0, 1.0);
+  sim::require_finite(problems, "yaw_rad", yaw_rad);
+  sim::require_finite(problems, "pitch_rad", pitch_rad);
+  sim::require_finite(problems, "roll_rad", roll_rad);
   return problems;
 }
 

@@ -6,7 +6,7 @@
 // positive yaw turns it left.
 #include <Eigen/Geometry>
 
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/world.hpp"
 
 namespace mite::robots {
@@ -17,7 +17,7 @@ struct CameraMount {
   double pitch_rad = 0.0;
   double roll_rad = 0.0;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 Eigen::Isometry3d body_from_camera(const CameraMount& mount);

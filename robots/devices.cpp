@@ -17,39 +17,29 @@ std::optional<RobotKind> kind_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-Problems ProcessorParams::validate() const {
-  Problems problems;
-  require_in(problems, "macs_per_second", macs_per_second, 1.0, 1e18);
-  require_in(problems, "elementwise_ops_per_second", elementwise_ops_per_second, 1.0, 1e18);
-  return problems;
-}
-
-Problems BatteryParams::validate() const {
-  Problems problems;
-  if (!(capacity_j > 0.0 && capacity_j < 9000.0))
-    problems.push_back("capacity_j: expected a number in (0, 9000), got " + number_text(capacity_j));
-  return problems;
-}
-
-Problems DeviceParams::validate() const {
-  Problems problems;
-  append_prefixed(problems, "processor", processor.validate());
-  append_prefixed(problems, "radio", radio.validate());
-  append_prefixed(problems, "battery", battery.validate());
-  append_prefixed(problems, "imu", imu.validate());
-  append_prefixed(problems, "camera", camera.validate());
+sim::Problems DeviceParams::validate() const {
+  sim::Problems problems;
+  sim::append_nested(problems, "processor", processor.validate());
+  sim::append_nested(problems, "radio", radio.validate());
+  if (!(battery_capacity_j > 0.0 && battery_capacity_j < 9000.0))
+    problems.push_back("battery/capacity_j: expected a number in (0, 9000), got " + sim::format_number(battery_capacity_j));
+  sim::append_nested(problems, "imu", imu.validate());
+  sim::append_nested(problems, "camera", camera.validate());
   if (!(actuator_efficiency > 0.0 && actuator_efficiency <= 1.0))
-    problems.push_back("actuator_efficiency: expected a number in (0, 1], got " + number_text(actuator_efficiency));
+    problems.push_back("actuator_efficiency: expected a number in (0, 1], got " + sim::format_number(actuator_efficiency));
   return problems;
 }
 
 DeviceParams default_devices(RobotKind kind) {
   DeviceParams d;
+  // Crazyflie 2.x: STM32F405, a 168 MHz Cortex-M4 doing one MAC per cycle (the quadrotor's and
+  // the rig's).
+  d.processor = sim::ProcessorParams{1.68e8, 1.68e8};
   switch (kind) {
     case RobotKind::walker:
       // Assumption: a 5 MHz Cortex-M0-class core taking two cycles per MAC.
-      d.processor = ProcessorParams{2.5e6, 2.5e6};
-      d.battery.capacity_j = 10.0;  // assumption: ~0.75 mAh at 3.7 V, a sub-gram cell
+      d.processor = sim::ProcessorParams{2.5e6, 2.5e6};
+      d.battery_capacity_j = 10.0;  // assumption: ~0.75 mAh at 3.7 V, a sub-gram cell
       d.actuator_efficiency = 0.05;  // assumption: piezo bimorphs and their drive electronics
       d.camera.position_m = Eigen::Vector3d(0.0225, 0.0, 0.0025);  // front top edge of the chassis
       break;

@@ -1,15 +1,16 @@
 #pragma once
 // The devices a robot carries, with per-kind defaults and their sources (docs/ROBOTS.md).
-// The processor and battery are only numbers here: energy/ turns MACs into time and joules
-// (energy::ProcessorParams, energy::duration_for) and models the battery's charge and exact
-// depletion (energy::EnergyAccount over energy::BatteryParams).
+// The processor and radio link rates are the kernel's plain data (sim/device_params.hpp), which
+// energy/ turns into time for placement estimates; the battery is only its capacity here: energy/
+// models its charge and exact depletion (energy::EnergyAccount over energy::BatteryParams).
 #include <optional>
 #include <string_view>
 
 #include "robots/camera_mount.hpp"
 #include "robots/imu.hpp"
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 #include "robots/radio.hpp"
+#include "sim/device_params.hpp"
 
 namespace mite::robots {
 
@@ -18,23 +19,13 @@ enum class RobotKind { walker, quadrotor, rig };
 std::string_view kind_name(RobotKind kind);
 std::optional<RobotKind> kind_from_name(std::string_view name);
 
-struct ProcessorParams {
-  double macs_per_second = 1.68e8;             // multiply-accumulates of any precision
-  double elementwise_ops_per_second = 1.68e8;  // element-wise ops and comparisons
-
-  Problems validate() const;
-};
-
-struct BatteryParams {
-  double capacity_j = 3330.0;  // usable energy when full
-
-  Problems validate() const;  // in (0, 9000) J: energy/'s femtojoule ledger holds up to 9223 J
-};
-
 struct DeviceParams {
-  ProcessorParams processor;
+  sim::ProcessorParams processor;
   RadioParams radio;
-  BatteryParams battery;
+  // Usable energy when full, in (0, 9000) J: energy/'s femtojoule ledger holds up to 9223 J. The
+  // per-kind value of energy::BatteryParams::capacity_j, as actuator_efficiency below is of a
+  // price.
+  double battery_capacity_j = 3330.0;
   ImuParams imu;
   CameraMount camera;
   // Mechanical work delivered per joule drawn by the actuators and their drivers: a property
@@ -42,7 +33,7 @@ struct DeviceParams {
   // CostModel::actuator_efficiency, whose own default is a neutral 1.
   double actuator_efficiency = 0.13;
 
-  Problems validate() const;  // processor/..., radio/..., battery/..., imu/..., camera/..., actuator_efficiency
+  sim::Problems validate() const;  // processor/..., radio/..., battery/capacity_j, imu/..., camera/..., actuator_efficiency
 };
 
 // Defaults of each kind:

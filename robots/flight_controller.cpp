@@ -5,22 +5,22 @@
 
 namespace mite::robots {
 
-Problems AxisGains::validate() const {
-  Problems problems;
-  append_prefixed(problems, "x", x.validate());
-  append_prefixed(problems, "y", y.validate());
-  append_prefixed(problems, "z", z.validate());
+sim::Problems AxisGains::validate() const {
+  sim::Problems problems;
+  sim::append_nested(problems, "x", x.validate());
+  sim::append_nested(problems, "y", y.validate());
+  sim::append_nested(problems, "z", z.validate());
   return problems;
 }
 
-Problems FlightControllerParams::validate() const {
-  Problems problems;
-  append_prefixed(problems, "position", position.validate());
-  append_prefixed(problems, "attitude", attitude.validate());
-  append_prefixed(problems, "rate", rate.validate());
-  require_in(problems, "max_tilt_rad", max_tilt_rad, 0.01, 1.5);
-  require_above(problems, "max_rate_rad_s", max_rate_rad_s, 0.0);
-  require_above(problems, "max_acceleration_m_s2", max_acceleration_m_s2, 0.0);
+sim::Problems FlightControllerParams::validate() const {
+  sim::Problems problems;
+  sim::append_nested(problems, "position", position.validate());
+  sim::append_nested(problems, "attitude", attitude.validate());
+  sim::append_nested(problems, "rate", rate.validate());
+  sim::require_in(problems, "max_tilt_rad", max_tilt_rad, 0.01, 1.5);
+  sim::require_above(problems, "max_rate_rad_s", max_rate_rad_s, 0.0);
+  sim::require_above(problems, "max_acceleration_m_s2", max_acceleration_m_s2, 0.0);
   return problems;
 }
 

@@ -10,14 +10,14 @@
 #include <Eigen/Geometry>
 
 #include "robots/pid.hpp"
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::robots {
 
 struct AxisGains {
   PidGains x, y, z;  // roll, pitch, yaw for the attitude and rate loops
 
-  Problems validate() const;  // fields x/kp, ..., z/integral_limit
+  sim::Problems validate() const;  // fields x/kp, ..., z/integral_limit
 };
 
 struct FlightControllerParams {
@@ -31,7 +31,7 @@ struct FlightControllerParams {
   double max_rate_rad_s = 10.0;     // body-rate setpoints are clamped to this
   double max_acceleration_m_s2 = 5.0;  // per axis, from the position loop
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct FlightControllerMemory {

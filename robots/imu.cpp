@@ -5,15 +5,15 @@
 
 namespace mite::robots {
 
-Problems ImuParams::validate() const {
-  Problems problems;
-  require_in(problems, "rate_hz", rate_hz, 0.01, 1e6);
-  require_in(problems, "gyro_noise_density_rad_s_rt_hz", gyro_noise_density_rad_s_rt_hz, 0.0, 10.0);
-  require_in(problems, "accel_noise_density_m_s2_rt_hz", accel_noise_density_m_s2_rt_hz, 0.0, 100.0);
-  require_in(problems, "gyro_bias_walk_rad_s2_rt_hz", gyro_bias_walk_rad_s2_rt_hz, 0.0, 10.0);
-  require_in(problems, "accel_bias_walk_m_s3_rt_hz", accel_bias_walk_m_s3_rt_hz, 0.0, 100.0);
-  require_above(problems, "gyro_range_rad_s", gyro_range_rad_s, 0.0);
-  require_above(problems, "accel_range_m_s2", accel_range_m_s2, 0.0);
+sim::Problems ImuParams::validate() const {
+  sim::Problems problems;
+  sim::require_in(problems, "rate_hz", rate_hz, 0.01, 1e6);
+  sim::require_in(problems, "gyro_noise_density_rad_s_rt_hz", gyro_noise_density_rad_s_rt_hz, 0.0, 10.0);
+  sim::require_in(problems, "accel_noise_density_m_s2_rt_hz", accel_noise_density_m_s2_rt_hz, 0.0, 100.0);
+  sim::require_in(problems, "gyro_bias_walk_rad_s2_rt_hz", gyro_bias_walk_rad_s2_rt_hz, 0.0, 10.0);
+  sim::require_in(problems, "accel_bias_walk_m_s3_rt_hz", accel_bias_walk_m_s3_rt_hz, 0.0, 100.0);
+  sim::require_above(problems, "gyro_range_rad_s", gyro_range_rad_s, 0.0);
+  sim::require_above(problems, "accel_range_m_s2", accel_range_m_s2, 0.0);
   return problems;
 }
 
@@ -30,7 +30,7 @@ sim::Time imu_period(const ImuParams& params) { return std::max<sim::Time>(1, si
 
 Imu::Imu(const ImuParams& params, sim::RandomStream noise)
     : params_(params), noise_(std::move(noise)), period_(0) {
-  throw_on_problems(params.validate(), "imu");
+  sim::throw_if_any(params.validate(), "imu");
   period_ = imu_period(params);
 }
 

@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 #include "sim/time.hpp"
 #include "sim/world.hpp"
@@ -34,7 +34,7 @@ struct ImuParams {
   double gyro_range_rad_s = 2000.0 * 0.017453292519943295;  // datasheet: +-2000 deg/s full scale
   double accel_range_m_s2 = 16.0 * 9.80665;                 // datasheet: +-16 g full scale
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct ImuSample {

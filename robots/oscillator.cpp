@@ -5,13 +5,13 @@
 
 namespace mite::robots {
 
-Problems Oscillator::validate() const {
-  Problems problems;
+sim::Problems Oscillator::validate() const {
+  sim::Problems problems;
   // Above 1 kHz a 1 ms physics step cannot resolve the motion at all.
-  require_in(problems, "frequency_hz", frequency_hz, 0.0, 1000.0);
-  require_in(problems, "amplitude_rad", amplitude_rad, 0.0, std::numbers::pi);
-  require_in(problems, "phase_rad", phase_rad, -2.0 * std::numbers::pi, 2.0 * std::numbers::pi);
-  require_in(problems, "offset_rad", offset_rad, -std::numbers::pi, std::numbers::pi);
+  sim::require_in(problems, "frequency_hz", frequency_hz, 0.0, 1000.0);
+  sim::require_in(problems, "amplitude_rad", amplitude_rad, 0.0, std::numbers::pi);
+  sim::require_in(problems, "phase_rad", phase_rad, -2.0 * std::numbers::pi, 2.0 * std::numbers::pi);
+  sim::require_in(problems, "offset_rad", offset_rad, -std::numbers::pi, std::numbers::pi);
   return problems;
 }
 

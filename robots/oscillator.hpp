@@ -1,6 +1,6 @@
 #pragma once
 // One joint's gait: a sinusoid of joint angle over time.
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::robots {
 
@@ -10,7 +10,7 @@ struct Oscillator {
   double phase_rad = 0.0;
   double offset_rad = 0.0;  // the angle the oscillation is centred on
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // offset + amplitude * sin(2 pi f t + phase).

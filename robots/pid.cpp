@@ -4,15 +4,6 @@
 
 namespace mite::robots {
 
-Problems PidGains::validate() const {
-  Problems problems;
-  require_in(problems, "kp", kp, 0.0, 1e9);
-  require_in(problems, "ki", ki, 0.0, 1e9);
-  require_in(problems, "kd", kd, 0.0, 1e9);
-  require_in(problems, "integral_limit", integral_limit, 0.0, 1e9);
-  return problems;
-}
-
 double pid_output(const PidGains& gains, PidMemory& memory, double error, double error_rate, double dt_s) {
   memory.integral += error * dt_s;
   if (gains.ki > 0.0) {

@@ -1,17 +1,11 @@
 #pragma once
 // A PID term with a clamped integrator, the building block of the quadrotor's flight controller.
-#include "robots/problems.hpp"
+#include "sim/device_params.hpp"
 
 namespace mite::robots {
 
-struct PidGains {
-  double kp = 0.0;
-  double ki = 0.0;
-  double kd = 0.0;
-  double integral_limit = 1.0;  // |ki * integral| never exceeds this (anti-windup), output units
-
-  Problems validate() const;  // all finite and >= 0
-};
+// The gains are the kernel's plain data (sim/device_params.hpp), shared with locomote's search.
+using sim::PidGains;
 
 struct PidMemory {
   double integral = 0.0;

@@ -9,24 +9,24 @@
 
 namespace mite::robots {
 
-Problems QuadrotorParams::validate() const {
-  Problems problems;
+sim::Problems QuadrotorParams::validate() const {
+  sim::Problems problems;
   if (name.empty()) problems.push_back("name: expected a non-empty string");
-  append_prefixed(problems, "airframe", airframe.validate());
-  append_prefixed(problems, "controller", controller.validate());
+  sim::append_nested(problems, "airframe", airframe.validate());
+  sim::append_nested(problems, "controller", controller.validate());
   for (int i = 0; i < 3; ++i) {
-    require_finite(problems, "start_position_m/" + std::to_string(i), start_position_m[i]);
-    require_finite(problems, "start_velocity_m_s/" + std::to_string(i), start_velocity_m_s[i]);
-    require_finite(problems, "start_body_rates_rad_s/" + std::to_string(i), start_body_rates_rad_s[i]);
+    sim::require_finite(problems, "start_position_m/" + std::to_string(i), start_position_m[i]);
+    sim::require_finite(problems, "start_velocity_m_s/" + std::to_string(i), start_velocity_m_s[i]);
+    sim::require_finite(problems, "start_body_rates_rad_s/" + std::to_string(i), start_body_rates_rad_s[i]);
   }
-  require_finite(problems, "start_yaw_rad", start_yaw_rad);
-  require_in(problems, "surface_friction", surface_friction, 0.0, 10.0);
+  sim::require_finite(problems, "start_yaw_rad", start_yaw_rad);
+  sim::require_in(problems, "surface_friction", surface_friction, 0.0, 10.0);
   return problems;
 }
 
 Quadrotor::Quadrotor(sim::World& world, const QuadrotorParams& params)
     : world_(world), params_(params), command_(PositionCommand{params.start_position_m, params.start_yaw_rad}) {
-  throw_on_problems(params.validate(), "quadrotor '" + params.name + "'");
+  sim::throw_if_any(params.validate(), "quadrotor '" + params.name + "'");
   const QuadrotorAirframe& a = params.airframe;
   const Eigen::Quaterniond orientation(Eigen::AngleAxisd(params.start_yaw_rad, Eigen::Vector3d::UnitZ()));
   sim::BodySpec spec;
@@ -69,7 +69,7 @@ void Quadrotor::command(const FlightCommand& command) {
     if (!p->position_m.allFinite() || !std::isfinite(p->yaw_rad))
       throw sim::NumericDivergence(who + "position command is not finite");
   } else if (const auto* path = std::get_if<PathCommand>(&command)) {
-    throw_on_problems(path->path.validate(), who + "path command");
+    sim::throw_if_any(path->path.validate(), who + "path command");
   }
   command_ = command;
 }

@@ -14,7 +14,7 @@
 
 #include "robots/actuator_work.hpp"
 #include "robots/flight_controller.hpp"
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 #include "robots/quadrotor_airframe.hpp"
 #include "robots/waypoint_path.hpp"
 #include "sim/world.hpp"
@@ -31,7 +31,7 @@ struct QuadrotorParams {
   Eigen::Vector3d start_body_rates_rad_s = Eigen::Vector3d::Zero();
   double surface_friction = 0.8;
 
-  Problems validate() const;  // airframe/..., controller/...
+  sim::Problems validate() const;  // airframe/..., controller/...
 };
 
 struct MotorCommand {

@@ -8,20 +8,20 @@
 
 namespace mite::robots {
 
-Problems QuadrotorAirframe::validate() const {
-  Problems problems;
-  require_in(problems, "mass_kg", mass_kg, 1e-4, 100.0);
-  require_in(problems, "arm_length_m", arm_length_m, 1e-3, 10.0);
+sim::Problems QuadrotorAirframe::validate() const {
+  sim::Problems problems;
+  sim::require_in(problems, "mass_kg", mass_kg, 1e-4, 100.0);
+  sim::require_in(problems, "arm_length_m", arm_length_m, 1e-3, 10.0);
   for (int i = 0; i < 3; ++i) {
-    require_in(problems, "inertia_kg_m2/" + std::to_string(i), inertia_kg_m2[i], 1e-12, 100.0);
-    require_in(problems, "frame_size_m/" + std::to_string(i), frame_size_m[i], 1e-4, 10.0);
+    sim::require_in(problems, "inertia_kg_m2/" + std::to_string(i), inertia_kg_m2[i], 1e-12, 100.0);
+    sim::require_in(problems, "frame_size_m/" + std::to_string(i), frame_size_m[i], 1e-4, 10.0);
   }
-  require_above(problems, "thrust_coefficient_n_s2", thrust_coefficient_n_s2, 0.0);
-  require_in(problems, "torque_per_thrust_m", torque_per_thrust_m, 0.0, 1.0);
-  require_above(problems, "max_thrust_per_rotor_n", max_thrust_per_rotor_n, 0.0);
-  require_in(problems, "motor_time_constant_s", motor_time_constant_s, 0.0, 10.0);
-  require_in(problems, "rotor_radius_m", rotor_radius_m, 1e-4, 10.0);
-  require_above(problems, "air_density_kg_m3", air_density_kg_m3, 0.0);
+  sim::require_above(problems, "thrust_coefficient_n_s2", thrust_coefficient_n_s2, 0.0);
+  sim::require_in(problems, "torque_per_thrust_m", torque_per_thrust_m, 0.0, 1.0);
+  sim::require_above(problems, "max_thrust_per_rotor_n", max_thrust_per_rotor_n, 0.0);
+  sim::require_in(problems, "motor_time_constant_s", motor_time_constant_s, 0.0, 10.0);
+  sim::require_in(problems, "rotor_radius_m", rotor_radius_m, 1e-4, 10.0);
+  sim::require_above(problems, "air_density_kg_m3", air_density_kg_m3, 0.0);
   return problems;
 }
 

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::robots {
 
@@ -30,7 +30,7 @@ struct QuadrotorAirframe {
   double rotor_radius_m = 0.0235;            // 47 mm propellers
   double air_density_kg_m3 = 1.225;          // ISA sea level
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // Position of rotor `i` in the body frame (z = 0).

@@ -6,21 +6,21 @@
 // overhead factor of the cost model, to energy and air time alike.
 #include <cstdint>
 
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
+#include "sim/device_params.hpp"
 #include "sim/time.hpp"
 
 namespace mite::robots {
 
-struct RadioParams {
-  double bitrate_bps = 1e6;                     // paper: 1 Mbit/s
-  std::int64_t header_bits_per_packet = 0;      // the paper's arithmetic counts none
-  std::int64_t payload_bits_per_packet = 1016;  // IEEE 802.15.4 frame, 127 bytes; assumption
-  sim::Time latency = 0;                        // one way, per message; assumption
-  double loss_probability = 0.0;                // per transmission of a packet, in [0, 1)
-  int max_retries = 3;                          // IEEE 802.15.4 macMaxFrameRetries default
+// The link's rates (sim/device_params.hpp: the paper's 1 Mbit/s, no header bits, an IEEE 802.15.4
+// frame of 127 bytes, no latency) are what placement estimates see; loss and retries are the
+// device's own.
+struct RadioParams : sim::LinkParams {
+  double loss_probability = 0.0;  // per transmission of a packet, in [0, 1)
+  int max_retries = 3;            // IEEE 802.15.4 macMaxFrameRetries default
 
-  Problems validate() const;
+  sim::Problems validate() const;  // the link's, then loss_probability and max_retries
 };
 
 struct Transmission {
@@ -37,8 +37,5 @@ struct Transmission {
 
 // Sends `payload_bits` (>= 0, else std::invalid_argument). Draws one Bernoulli per attempt.
 Transmission transmit(const RadioParams& radio, std::int64_t payload_bits, sim::RandomStream& loss);
-
-// ns for `bits` at `bitrate_bps`, rounded up (exact when the bitrate is a whole number).
-sim::Time airtime_for(std::int64_t bits, double bitrate_bps);
 
 }  // namespace mite::robots

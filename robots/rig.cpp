@@ -4,17 +4,17 @@
 
 namespace mite::robots {
 
-Problems RigParams::validate() const {
-  Problems problems;
+sim::Problems RigParams::validate() const {
+  sim::Problems problems;
   if (name.empty()) problems.push_back("name: expected a non-empty string");
-  append_prefixed(problems, "path", path.validate());
-  for (int k = 0; k < 3; ++k) require_in(problems, "body_size_m/" + std::to_string(k), body_size_m[k], 1e-4, 10.0);
-  require_in(problems, "mass_kg", mass_kg, 1e-6, 1000.0);
+  sim::append_nested(problems, "path", path.validate());
+  for (int k = 0; k < 3; ++k) sim::require_in(problems, "body_size_m/" + std::to_string(k), body_size_m[k], 1e-4, 10.0);
+  sim::require_in(problems, "mass_kg", mass_kg, 1e-6, 1000.0);
   return problems;
 }
 
 Rig::Rig(sim::World& world, const RigParams& params) : world_(world), params_(params) {
-  throw_on_problems(params.validate(), "rig '" + params.name + "'");
+  sim::throw_if_any(params.validate(), "rig '" + params.name + "'");
   const PathSample start = path_at(params.path, world.time());
   sim::BodySpec spec;
   spec.name = params.name;

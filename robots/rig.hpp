@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 #include "robots/waypoint_path.hpp"
 #include "sim/world.hpp"
 
@@ -20,7 +20,7 @@ struct RigParams {
   Eigen::Vector3d body_size_m{0.03, 0.03, 0.02};  // collision and render box; assumption
   double mass_kg = 0.1;  // ODE needs one for a kinematic body; it never acts
 
-  Problems validate() const;  // path/waypoints/<i>/..., body_size_m/<k>, mass_kg
+  sim::Problems validate() const;  // path/waypoints/<i>/..., body_size_m/<k>, mass_kg
 };
 
 class Rig {

@@ -32,15 +32,15 @@ Eigen::Vector3d hip_in_chassis(const WalkerParams& p, int leg) {
   return {x, side_of(leg) * (0.5 * p.body_width_m + p.hip_radius_m), 0.0};
 }
 
-void check_gait(Problems& problems, const std::vector<LegGait>& gait, int legs) {
+void check_gait(sim::Problems& problems, const std::vector<LegGait>& gait, int legs) {
   if (static_cast<int>(gait.size()) != legs) {
     problems.push_back("gait: expected " + std::to_string(legs) + " entries (one per leg), got " +
                        std::to_string(gait.size()));
     return;
   }
   for (std::size_t i = 0; i < gait.size(); ++i) {
-    append_prefixed(problems, "gait/" + std::to_string(i) + "/swing", gait[i].swing.validate());
-    append_prefixed(problems, "gait/" + std::to_string(i) + "/lift", gait[i].lift.validate());
+    sim::append_nested(problems, "gait/" + std::to_string(i) + "/swing", gait[i].swing.validate());
+    sim::append_nested(problems, "gait/" + std::to_string(i) + "/lift", gait[i].lift.validate());
   }
 }
 
@@ -60,33 +60,33 @@ std::vector<LegGait> trot_gait(int legs, double frequency_hz, double swing_ampli
   return gait;
 }
 
-Problems WalkerParams::validate() const {
-  Problems problems;
+sim::Problems WalkerParams::validate() const {
+  sim::Problems problems;
   if (name.empty()) problems.push_back("name: expected a non-empty string");
   if (legs < 4 || legs > 8 || legs % 2 != 0)
     problems.push_back("legs: expected an even integer in [4, 8], got " + std::to_string(legs));
-  require_in(problems, "body_length_m", body_length_m, 1e-4, 1.0);
-  require_in(problems, "body_width_m", body_width_m, 1e-4, 1.0);
-  require_in(problems, "body_height_m", body_height_m, 1e-4, 1.0);
-  require_in(problems, "body_mass_kg", body_mass_kg, 1e-7, 10.0);
-  require_in(problems, "hip_radius_m", hip_radius_m, 1e-5, 0.1);
-  require_in(problems, "hip_mass_kg", hip_mass_kg, 1e-8, 1.0);
-  require_in(problems, "leg_length_m", leg_length_m, 1e-4, 1.0);
-  require_in(problems, "leg_radius_m", leg_radius_m, 1e-5, 0.1);
-  require_in(problems, "leg_mass_kg", leg_mass_kg, 1e-8, 1.0);
+  sim::require_in(problems, "body_length_m", body_length_m, 1e-4, 1.0);
+  sim::require_in(problems, "body_width_m", body_width_m, 1e-4, 1.0);
+  sim::require_in(problems, "body_height_m", body_height_m, 1e-4, 1.0);
+  sim::require_in(problems, "body_mass_kg", body_mass_kg, 1e-7, 10.0);
+  sim::require_in(problems, "hip_radius_m", hip_radius_m, 1e-5, 0.1);
+  sim::require_in(problems, "hip_mass_kg", hip_mass_kg, 1e-8, 1.0);
+  sim::require_in(problems, "leg_length_m", leg_length_m, 1e-4, 1.0);
+  sim::require_in(problems, "leg_radius_m", leg_radius_m, 1e-5, 0.1);
+  sim::require_in(problems, "leg_mass_kg", leg_mass_kg, 1e-8, 1.0);
   if (leg_radius_m >= hip_radius_m)
-    problems.push_back("leg_radius_m: expected less than hip_radius_m (" + number_text(hip_radius_m) +
-                       ") so a vertical leg clears the chassis, got " + number_text(leg_radius_m));
+    problems.push_back("leg_radius_m: expected less than hip_radius_m (" + sim::format_number(hip_radius_m) +
+                       ") so a vertical leg clears the chassis, got " + sim::format_number(leg_radius_m));
   if (leg_length_m <= 2.0 * leg_radius_m)
-    problems.push_back("leg_length_m: expected more than twice leg_radius_m (" + number_text(2.0 * leg_radius_m) +
-                       "), got " + number_text(leg_length_m));
-  require_in(problems, "foot_friction", foot_friction, 0.0, 10.0);
-  require_above(problems, "motor_gain_per_s", motor_gain_per_s, 0.0);
-  require_above(problems, "motor_max_torque_nm", motor_max_torque_nm, 0.0);
-  require_finite(problems, "start_xy_m/0", start_xy_m.x());
-  require_finite(problems, "start_xy_m/1", start_xy_m.y());
-  require_finite(problems, "start_yaw_rad", start_yaw_rad);
-  require_in(problems, "drop_height_m", drop_height_m, 0.0, 0.1);
+    problems.push_back("leg_length_m: expected more than twice leg_radius_m (" + sim::format_number(2.0 * leg_radius_m) +
+                       "), got " + sim::format_number(leg_length_m));
+  sim::require_in(problems, "foot_friction", foot_friction, 0.0, 10.0);
+  sim::require_above(problems, "motor_gain_per_s", motor_gain_per_s, 0.0);
+  sim::require_above(problems, "motor_max_torque_nm", motor_max_torque_nm, 0.0);
+  sim::require_finite(problems, "start_xy_m/0", start_xy_m.x());
+  sim::require_finite(problems, "start_xy_m/1", start_xy_m.y());
+  sim::require_finite(problems, "start_yaw_rad", start_yaw_rad);
+  sim::require_in(problems, "drop_height_m", drop_height_m, 0.0, 0.1);
   if (legs >= 4 && legs <= 8 && legs % 2 == 0) check_gait(problems, gait, legs);
   return problems;
 }
@@ -94,11 +94,11 @@ Problems WalkerParams::validate() const {
 double standing_height_m(const WalkerParams& params) { return params.leg_length_m; }
 
 Walker::Walker(sim::World& world, const WalkerParams& params) : world_(world), params_(params) {
-  throw_on_problems(params.validate(), "walker '" + params.name + "'");
+  sim::throw_if_any(params.validate(), "walker '" + params.name + "'");
   const double dt_s = sim::to_seconds(world.params().dt);
   if (params.motor_gain_per_s * dt_s > 1.0)
     throw std::invalid_argument("walker '" + params.name + "': motor_gain_per_s x physics dt = " +
-                                number_text(params.motor_gain_per_s * dt_s) +
+                                sim::format_number(params.motor_gain_per_s * dt_s) +
                                 " exceeds 1: the position loop would overshoot every step");
 
   if (world.params().solver_iterations < kWalkerMinSolverIterations)
@@ -172,9 +172,9 @@ Walker::~Walker() {
 }
 
 void Walker::set_gait(const std::vector<LegGait>& gait) {
-  Problems problems;
+  sim::Problems problems;
   check_gait(problems, gait, params_.legs);
-  throw_on_problems(problems, "walker '" + params_.name + "'");
+  sim::throw_if_any(problems, "walker '" + params_.name + "'");
   params_.gait = gait;
 }
 

@@ -26,7 +26,7 @@
 
 #include "robots/actuator_work.hpp"
 #include "robots/oscillator.hpp"
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/world.hpp"
 
 struct dxJoint;
@@ -67,7 +67,7 @@ struct WalkerParams {
   double drop_height_m = 0.0002;      // feet start this far above the ground
   std::vector<LegGait> gait = trot_gait(4, 10.0, 0.3, 0.25);  // one per leg
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // Chassis centre height with the legs vertical and the feet on the ground.

@@ -43,8 +43,8 @@ PathSample sample_from(const Values& v, const Values& rate, const Values& second
 
 }  // namespace
 
-Problems WaypointPath::validate() const {
-  Problems problems;
+sim::Problems WaypointPath::validate() const {
+  sim::Problems problems;
   if (waypoints.empty()) problems.push_back("waypoints: expected at least 1 waypoint, got none");
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const Waypoint& w = waypoints[i];
@@ -53,10 +53,10 @@ Problems WaypointPath::validate() const {
     if (i > 0 && w.time <= waypoints[i - 1].time)
       problems.push_back(at + "time: expected a time after the previous waypoint's, got " + std::to_string(w.time) +
                          " ns");
-    for (int k = 0; k < 3; ++k) require_finite(problems, at + "position_m/" + std::to_string(k), w.position_m[k]);
-    require_finite(problems, at + "yaw_rad", w.yaw_rad);
-    require_finite(problems, at + "pitch_rad", w.pitch_rad);
-    require_finite(problems, at + "roll_rad", w.roll_rad);
+    for (int k = 0; k < 3; ++k) sim::require_finite(problems, at + "position_m/" + std::to_string(k), w.position_m[k]);
+    sim::require_finite(problems, at + "yaw_rad", w.yaw_rad);
+    sim::require_finite(problems, at + "pitch_rad", w.pitch_rad);
+    sim::require_finite(problems, at + "roll_rad", w.roll_rad);
   }
   return problems;
 }

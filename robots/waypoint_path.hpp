@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "robots/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/time.hpp"
 
 namespace mite::robots {
@@ -27,7 +27,7 @@ struct Waypoint {
 struct WaypointPath {
   std::vector<Waypoint> waypoints;  // at least one, times >= 0 and strictly increasing
 
-  Problems validate() const;  // fields waypoints/<i>/time, ...
+  sim::Problems validate() const;  // fields waypoints/<i>/time, ...
 };
 
 struct PathSample {

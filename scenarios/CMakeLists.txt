@@ -30,7 +30,7 @@ add_library(mite_scenarios
   cli/seed_option.cpp
   cli/progress.cpp
 )
-target_link_libraries(mite_scenarios PUBLIC mite_sim mite_energy mite_robots mite_render mite_navigate mite_classify nlohmann_json::nlohmann_json ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
+target_link_libraries(mite_scenarios PUBLIC mite_world mite_energy mite_robots mite_render mite_navigate mite_classify nlohmann_json::nlohmann_json ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
 
 # The CLI (cli/): main.cpp and cli.cpp, over mite_scenarios and the command modules.
 add_executable(mite cli/main.cpp cli/cli.cpp)

@@ -21,6 +21,12 @@ Time from_seconds(double seconds);
 
 inline constexpr double to_seconds(Time t) { return static_cast<double>(t) * 1e-9; }
 
+// ns needed for `count` (>= 0) items at `per_second` (finite, > 0) items per second, rounded up to
+// a whole nanosecond (exact integer arithmetic when `per_second` is a whole number): MACs on a
+// processor, bits on a radio. std::invalid_argument for a negative count or a bad rate,
+// std::overflow_error past int64 ns.
+Time duration_for(std::int64_t count, double per_second);
+
 // "1.250000000 s": every nanosecond shown, as in failure messages that name a time.
 std::string format_time(Time t);
 

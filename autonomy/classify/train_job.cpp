@@ -1,12 +1,12 @@
 #include "autonomy/classify/train_job.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <numeric>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,6 +17,7 @@
 #include "sim/bounded_file.hpp"
 #include "sim/numeric_divergence.hpp"
 #include "sim/printable.hpp"
+#include "sim/problems.hpp"
 #include "sim/strict_json.hpp"
 
 namespace mite::classify {
@@ -60,7 +61,7 @@ class MetadataFields {
     const auto it = object_.find(key);
     if (it == object_.end() && fallback) return *fallback;
     if (it == object_.end() || !it->is_number() || !(it->get<double>() >= b.lo && it->get<double>() <= b.hi))
-      refuse("/" + key, "expected a number in [" + format(b.lo) + ", " + format(b.hi) + "]");
+      refuse("/" + key, "expected a number in [" + sim::format_number(b.lo) + ", " + sim::format_number(b.hi) + "]");
     return it->get<double>();
   }
   std::int64_t integer(const std::string& key, IntegerBounds b) const {
@@ -83,80 +84,49 @@ class MetadataFields {
   [[noreturn]] void refuse(const std::string& pointer, const std::string& problem) const {
     throw sim::BadInputFile(sim::printable(source_) + ": metadata " + entry_ + sim::printable(pointer) + ": " + problem);
   }
-  static std::string format(double x) {
-    std::ostringstream s;
-    s << x;
-    return s.str();
-  }
   json object_;
   std::string source_, entry_;
 };
 // A training config is a hand-written JSON file like a scenario.
 constexpr std::uint64_t kMaxTrainConfigBytes = 16u << 20;
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-[[noreturn]] void bad(const std::string& pointer, const std::string& expected, const json& got) {
-  throw std::invalid_argument(pointer + ": expected " + expected + ", got " + got.dump());
-}
-
-// A JSON object whose keys are checked against the allowed set.
+// A JSON object whose keys are checked against the allowed set. Every problem is added to
+// `problems` and the read gives its fallback, so one pass reports all of them.
 class Section {
  public:
-  Section(const json& value, std::string pointer, std::set<std::string> allowed)
-      : value_(value), pointer_(std::move(pointer)) {
-    if (!value.is_object()) bad(pointer_.empty() ? "/" : pointer_, "an object", value);
+  Section(const json& value, std::string pointer, std::vector<std::string> allowed, sim::Problems& problems)
+      : pointer_(std::move(pointer)), problems_(problems) {
+    if (!value.is_object()) {
+      bad(pointer_.empty() ? "/" : pointer_, "an object", value);
+      return;
+    }
+    value_ = &value;
     for (const auto& [key, item] : value.items()) {
-      if (allowed.count(key)) continue;
-      std::string best;
-      std::size_t best_distance = 4;
-      for (const std::string& candidate : allowed) {
-        const std::size_t d = edit_distance(key, candidate);
-        if (d < best_distance) {
-          best_distance = d;
-          best = candidate;
-        }
-      }
-      throw std::invalid_argument(pointer_ + "/" + key + ": unknown key" +
-                                  (best.empty() ? "" : " (did you mean \"" + best + "\"?)"));
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      const std::optional<std::string> best = sim::did_you_mean(key, allowed);
+      problems_.push_back(path(key) + ": unknown key" + (best ? " (did you mean \"" + *best + "\"?)" : ""));
     }
   }
-  bool has(const std::string& key) const { return value_.contains(key); }
-  std::string path(const std::string& key) const { return pointer_ + "/" + key; }
-  const json& at(const std::string& key) const { return value_.at(key); }
+  bool has(const std::string& key) const { return value_ && value_->contains(key); }
+  const json& at(const std::string& key) const { return value_->at(key); }
 
   double number(const std::string& key, double fallback, double lo, double hi) const {
     if (!has(key)) return fallback;
     const json& v = at(key);
-    if (!v.is_number() || v.get<double>() < lo || v.get<double>() > hi) {
-      bad(path(key), "a number in [" + format(lo) + ", " + format(hi) + "]", v);
-    }
+    if (!v.is_number() || v.get<double>() < lo || v.get<double>() > hi)
+      return bad(path(key), "a number in [" + sim::format_number(lo) + ", " + sim::format_number(hi) + "]", v), fallback;
     return v.get<double>();
   }
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) const {
     if (!has(key)) return fallback;
     const json& v = at(key);
-    if (!v.is_number_integer() || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi) {
-      bad(path(key), "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", v);
-    }
+    if (!v.is_number_integer() || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi)
+      return bad(path(key), "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", v), fallback;
     return v.get<std::int64_t>();
   }
   bool boolean(const std::string& key, bool fallback) const {
     if (!has(key)) return fallback;
-    if (!at(key).is_boolean()) bad(path(key), "true or false", at(key));
+    if (!at(key).is_boolean()) return bad(path(key), "true or false", at(key)), fallback;
     return at(key).get<bool>();
   }
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& options) const {
@@ -164,25 +134,24 @@ class Section {
     const json& v = at(key);
     std::string list;
     for (const std::string& o : options) list += (list.empty() ? "" : ", ") + ("\"" + o + "\"");
-    if (!v.is_string() || std::find(options.begin(), options.end(), v.get<std::string>()) == options.end()) {
-      bad(path(key), "one of " + list, v);
-    }
+    if (!v.is_string() || std::find(options.begin(), options.end(), v.get<std::string>()) == options.end())
+      return bad(path(key), "one of " + list, v), fallback;
     return v.get<std::string>();
   }
   std::string text(const std::string& key, const std::string& fallback) const {
     if (!has(key)) return fallback;
-    if (!at(key).is_string()) bad(path(key), "a string", at(key));
+    if (!at(key).is_string()) return bad(path(key), "a string", at(key)), fallback;
     return at(key).get<std::string>();
   }
 
  private:
-  static std::string format(double x) {
-    std::ostringstream s;
-    s << x;
-    return s.str();
+  std::string path(const std::string& key) const { return pointer_ + "/" + key; }
+  void bad(const std::string& pointer, const std::string& expected, const json& got) const {
+    problems_.push_back(pointer + ": expected " + expected + ", got " + got.dump());
   }
-  const json& value_;
+  const json* value_ = nullptr;
   std::string pointer_;
+  sim::Problems& problems_;
 };
 
 json spec_to_json(const ModelSpec& spec) {
@@ -200,12 +169,21 @@ std::string percent(double fraction) {
 
 }  // namespace
 
+TrainConfigError::TrainConfigError(sim::Problems problems)
+    : std::invalid_argument([&problems] {
+        std::string text;
+        for (const std::string& p : problems) text += (text.empty() ? "" : "\n") + p;
+        return text;
+      }()),
+      problems_(std::move(problems)) {}
+
 TrainJob parse_train_job(const json& config) {
+  sim::Problems problems;
   const Section root(config, "", {"model", "dataset", "training", "augmentation", "normalisation", "output",
-                                  "progress_every"});
+                                  "progress_every"}, problems);
   TrainJob job;
   if (root.has("model")) {
-    const Section m(root.at("model"), "/model", {"family", "width", "input_channels", "input_size", "classes", "dropout"});
+    const Section m(root.at("model"), "/model", {"family", "width", "input_channels", "input_size", "classes", "dropout"}, problems);
     job.model.family = parse_family(m.choice("family", "microbotnet",
                                              {"microbotnet", "mobilenetv3-small", "mobilenet-v1", "fd-mobilenet", "squeezenet"}));
     job.model.width = m.number("width", 0.32, kWidth.lo, kWidth.hi);
@@ -217,7 +195,7 @@ TrainJob parse_train_job(const json& config) {
     job.model.input_channels = 1;
   }
   if (root.has("dataset")) {
-    const Section d(root.at("dataset"), "/dataset", {"name", "directory", "train_limit", "test_limit"});
+    const Section d(root.at("dataset"), "/dataset", {"name", "directory", "train_limit", "test_limit"}, problems);
     job.dataset.name = d.choice("name", "fashion-mnist", {"fashion-mnist", "cifar10"});
     job.dataset.directory = d.text("directory", "");
     job.training.train_limit = d.integer("train_limit", 0, 0, 1'000'000'000);
@@ -226,7 +204,7 @@ TrainJob parse_train_job(const json& config) {
   if (root.has("training")) {
     const Section t(root.at("training"), "/training",
                     {"epochs", "batch_size", "optimizer", "learning_rate", "momentum", "weight_decay", "nesterov",
-                     "schedule", "step_epochs", "gamma", "seed", "beta1", "beta2", "threads"});
+                     "schedule", "step_epochs", "gamma", "seed", "beta1", "beta2", "threads"}, problems);
     TrainConfig& c = job.training;
     c.epochs = t.integer("epochs", 1, 1, 10'000);
     c.batch_size = t.integer("batch_size", 128, 2, 65'536);
@@ -247,7 +225,7 @@ TrainJob parse_train_job(const json& config) {
     job.threads = static_cast<int>(t.integer("threads", 1, 1, 64));
   }
   if (root.has("augmentation")) {
-    const Section a(root.at("augmentation"), "/augmentation", {"crop_padding", "horizontal_flip", "noise_sigma"});
+    const Section a(root.at("augmentation"), "/augmentation", {"crop_padding", "horizontal_flip", "noise_sigma"}, problems);
     job.training.augmentation.crop_padding = a.integer("crop_padding", 0, 0, 16);
     job.training.augmentation.horizontal_flip = a.boolean("horizontal_flip", false);
     job.training.augmentation.noise_sigma = a.number("noise_sigma", 0.0, 0.0, 255.0);
@@ -255,12 +233,13 @@ TrainJob parse_train_job(const json& config) {
   // Defaults: Fashion-MNIST's pixel mean and deviation; the image is padded to the model input.
   job.training.preprocess = {job.model.input_size, 0.2860f, 0.3530f};
   if (root.has("normalisation")) {
-    const Section n(root.at("normalisation"), "/normalisation", {"mean", "std"});
+    const Section n(root.at("normalisation"), "/normalisation", {"mean", "std"}, problems);
     job.training.preprocess.mean = static_cast<float>(n.number("mean", 0.2860, kMean.lo, kMean.hi));
     job.training.preprocess.std = static_cast<float>(n.number("std", 0.3530, kStd.lo, kStd.hi));
   }
   job.output_directory = root.text("output", "mite-train");
   job.progress_every = root.integer("progress_every", 50, 0, 1'000'000);
+  if (!problems.empty()) throw TrainConfigError(std::move(problems));
   return job;
 }
 
@@ -284,8 +263,10 @@ TrainJob read_train_job(const std::string& path) {
   }
   try {
     return parse_train_job(config);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
+  } catch (const TrainConfigError& e) {
+    sim::Problems named;
+    for (const std::string& p : e.problems()) named.push_back(sim::printable(path) + ": " + p);
+    throw TrainConfigError(std::move(named));
   }
 }
 
@@ -462,7 +443,7 @@ nlohmann::json evaluate_int8(const std::string& weights_path, const DatasetChoic
           {"calibration_images", calibration_images},
           {"float_top1", float_report.top1},
           {"int8_top1", int8_report.top1},
-          {"int8_macs", counts.macs_by_precision.count("int8") ? counts.macs_by_precision.at("int8") : 0}};
+          {"int8_macs", counts.ops.macs_int8}};
 }
 
 }  // namespace mite::classify

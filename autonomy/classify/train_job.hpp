@@ -15,6 +15,7 @@
 #include "autonomy/classify/trainer.hpp"
 #include "autonomy/nn/op_counts.hpp"
 #include "autonomy/nn/safetensors.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::classify {
 
@@ -41,9 +42,20 @@ class TrainingInterrupted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Validates every key (type, range, unknown keys with a did-you-mean); a problem throws
-// std::invalid_argument whose message starts with the JSON pointer, e.g.
-// "/training/batch_size: expected an integer >= 2, got 0". Keys and defaults: docs/MODELS.md.
+// Every problem of a training config, each starting with its JSON pointer, e.g.
+// "/training/batch_size: expected an integer in [2, 65536], got 0"; what() lists them one a line.
+class TrainConfigError : public std::invalid_argument {
+ public:
+  explicit TrainConfigError(sim::Problems problems);
+  const sim::Problems& problems() const { return problems_; }
+
+ private:
+  sim::Problems problems_;
+};
+
+// Validates every key (type, range, unknown keys with a did-you-mean) and throws
+// TrainConfigError with all the problems found, as a scenario reports them. Keys and defaults:
+// docs/MODELS.md. read_train_job adds the file's name to each problem.
 TrainJob parse_train_job(const nlohmann::json& config);
 TrainJob read_train_job(const std::string& path);
 

@@ -3,7 +3,6 @@
 # loop of the paper's Algorithm 1 and its filtering study, all over plain data with op counts
 # (see ../shared/DESIGN.md for what it owns).
 add_library(mite_locomote
-  problems.cpp
   standardise.cpp
   kmeans.cpp
   data_filter.cpp
@@ -22,4 +21,4 @@ add_library(mite_locomote
   mlp_dynamics.cpp
   filter_study.cpp
 )
-target_link_libraries(mite_locomote PUBLIC mite_nn mite_sim Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(mite_locomote PUBLIC mite_nn mite_kernel Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -7,13 +7,13 @@
 namespace mite::locomote {
 namespace {
 
-void require_ordered_gains(Problems& problems, std::string_view min_name, const PidGains& minimum,
+void require_ordered_gains(sim::Problems& problems, std::string_view min_name, const PidGains& minimum,
                            std::string_view max_name, const PidGains& maximum) {
   const std::string lo(min_name), hi(max_name);
-  require_ordered(problems, lo + "/kp", minimum.kp, hi + "/kp", maximum.kp);
-  require_ordered(problems, lo + "/ki", minimum.ki, hi + "/ki", maximum.ki);
-  require_ordered(problems, lo + "/kd", minimum.kd, hi + "/kd", maximum.kd);
-  append_nested(problems, lo, minimum.validate());
+  sim::require_ordered(problems, lo + "/kp", minimum.kp, hi + "/kp", maximum.kp);
+  sim::require_ordered(problems, lo + "/ki", minimum.ki, hi + "/ki", maximum.ki);
+  sim::require_ordered(problems, lo + "/kd", minimum.kd, hi + "/kd", maximum.kd);
+  sim::append_nested(problems, lo, minimum.validate());
 }
 
 void put(Eigen::VectorXd& v, Eigen::Index at, const PidGains& g) {
@@ -22,35 +22,27 @@ void put(Eigen::VectorXd& v, Eigen::Index at, const PidGains& g) {
   v(at + 2) = g.kd;
 }
 
-PidGains take(const Eigen::VectorXd& v, Eigen::Index at) { return PidGains{v(at), v(at + 1), v(at + 2)}; }
+PidGains take(const Eigen::VectorXd& v, Eigen::Index at) { return PidGains{v(at), v(at + 1), v(at + 2), PidGains{}.integral_limit}; }
 
 }  // namespace
 
-Problems PidGains::validate() const {
-  Problems problems;
-  require_non_negative(problems, "kp", kp);
-  require_non_negative(problems, "ki", ki);
-  require_non_negative(problems, "kd", kd);
+sim::Problems AttitudePidGains::validate() const {
+  sim::Problems problems;
+  sim::append_nested(problems, "roll", roll.validate());
+  sim::append_nested(problems, "pitch", pitch.validate());
+  sim::append_nested(problems, "yaw", yaw.validate());
   return problems;
 }
 
-Problems AttitudePidGains::validate() const {
-  Problems problems;
-  append_nested(problems, "roll", roll.validate());
-  append_nested(problems, "pitch", pitch.validate());
-  append_nested(problems, "yaw", yaw.validate());
-  return problems;
-}
-
-Problems AttitudePidSearchSpace::validate() const {
-  Problems problems;
+sim::Problems AttitudePidSearchSpace::validate() const {
+  sim::Problems problems;
   require_ordered_gains(problems, "min_gains", min_gains, "max_gains", max_gains);
   require_ordered_gains(problems, "min_yaw_gains", min_yaw_gains, "max_yaw_gains", max_yaw_gains);
   return problems;
 }
 
 Box AttitudePidSearchSpace::bounds() const {
-  throw_if_any(validate(), "AttitudePidSearchSpace");
+  sim::throw_if_any(validate(), "AttitudePidSearchSpace");
   const Eigen::Index d = dimensions();
   Box box{Eigen::VectorXd(d), Eigen::VectorXd(d)};
   const Eigen::Index yaw_at = d - 3;

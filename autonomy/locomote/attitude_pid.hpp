@@ -1,28 +1,24 @@
 #pragma once
 // Attitude PID gains (roll, pitch, yaw) as a vector Bayesian optimisation can search inside
-// AttitudePidSearchSpace. The controller itself runs in robots/ (robots::PidGains adds the
-// integrator limit); the scenario layer copies kp, ki, kd across.
+// AttitudePidSearchSpace. The controller itself runs in robots/ on the same sim::PidGains; the
+// search covers kp, ki, kd and leaves the integrator limit at its default (the scenario layer
+// copies the three searched gains onto the robot's own, keeping its limit).
 #include <Eigen/Dense>
 
 #include "autonomy/locomote/box.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/device_params.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::locomote {
 
-struct PidGains {
-  double kp = 0.0;
-  double ki = 0.0;
-  double kd = 0.0;
-
-  Problems validate() const;  // all finite and >= 0
-};
+using sim::PidGains;
 
 struct AttitudePidGains {
   PidGains roll;
   PidGains pitch;
   PidGains yaw;
 
-  Problems validate() const;  // fields named roll/kp, pitch/ki, ...
+  sim::Problems validate() const;  // fields named roll/kp, pitch/ki, ...
 };
 
 // Bounds of the searched gains. With shared_roll_pitch (a symmetric airframe) roll and pitch use
@@ -35,7 +31,7 @@ struct AttitudePidSearchSpace {
   PidGains min_yaw_gains{0.0, 0.0, 0.0};
   PidGains max_yaw_gains{5.0, 2.0, 0.5};
 
-  Problems validate() const;
+  sim::Problems validate() const;
   Eigen::Index dimensions() const { return shared_roll_pitch ? 6 : 9; }
   Box bounds() const;
   // Throws std::invalid_argument if shared_roll_pitch and the roll and pitch gains differ.

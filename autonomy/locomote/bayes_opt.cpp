@@ -8,21 +8,21 @@
 
 namespace mite::locomote {
 
-Problems BayesOptParams::validate() const {
-  Problems problems;
-  require_at_least(problems, "initial_points", initial_points, 1);
-  require_at_least(problems, "random_candidates", random_candidates, 1);
-  require_at_least(problems, "local_candidates", local_candidates, 0);
-  require_in_range(problems, "local_spread", local_spread, 0.0, 1.0);
-  require_at_least(problems, "refine_starts", refine_starts, 0);
+sim::Problems BayesOptParams::validate() const {
+  sim::Problems problems;
+  sim::require_at_least(problems, "initial_points", initial_points, 1);
+  sim::require_at_least(problems, "random_candidates", random_candidates, 1);
+  sim::require_at_least(problems, "local_candidates", local_candidates, 0);
+  sim::require_in(problems, "local_spread", local_spread, 0.0, 1.0);
+  sim::require_at_least(problems, "refine_starts", refine_starts, 0);
   if (refine_starts > random_candidates + local_candidates) {
     problems.push_back("refine_starts: expected at most random_candidates + local_candidates (" +
                        std::to_string(random_candidates + local_candidates) + "), got " +
                        std::to_string(refine_starts));
   }
-  append_nested(problems, "refine", refine.validate());
-  require_non_negative(problems, "exploration", exploration);
-  append_nested(problems, "surrogate", surrogate.validate());
+  sim::append_nested(problems, "refine", refine.validate());
+  sim::require_non_negative(problems, "exploration", exploration);
+  sim::append_nested(problems, "surrogate", surrogate.validate());
   return problems;
 }
 
@@ -37,11 +37,11 @@ double expected_improvement(double mean, double sigma, double best, double xi) {
 
 BayesianOptimiser::BayesianOptimiser(const Box& bounds, const BayesOptParams& params, const sim::RandomStream& rng)
     : bounds_(bounds), params_(params), rng_(rng) {
-  Problems problems;
-  append_nested(problems, "bounds", bounds.validate());
-  const Problems own = params.validate();
+  sim::Problems problems;
+  sim::append_nested(problems, "bounds", bounds.validate());
+  const sim::Problems own = params.validate();
   problems.insert(problems.end(), own.begin(), own.end());
-  throw_if_any(problems, "BayesianOptimiser");
+  sim::throw_if_any(problems, "BayesianOptimiser");
 }
 
 const Eigen::VectorXd& BayesianOptimiser::best_point() const {
@@ -161,7 +161,7 @@ OptimisationResult maximise(const Objective& objective, const Box& bounds, int b
 
 OptimisationResult random_search(const Objective& objective, const Box& bounds, int budget, Goal goal,
                                  sim::RandomStream& rng) {
-  throw_if_any(bounds.validate(), "random_search: bounds");
+  sim::throw_if_any(bounds.validate(), "random_search: bounds");
   if (budget < 1) throw std::invalid_argument("budget: expected an integer >= 1, got " + std::to_string(budget));
   OptimisationResult result;
   for (int i = 0; i < budget; ++i) {

@@ -11,7 +11,7 @@
 #include "autonomy/locomote/gaussian_process.hpp"
 #include "autonomy/locomote/nelder_mead.hpp"
 #include "autonomy/locomote/op_counts.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::locomote {
@@ -29,7 +29,7 @@ struct BayesOptParams {
   double exploration = 0.01;      // xi of expected improvement, in standard deviations of the scores
   GpFitParams surrogate;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // Expected improvement below `best` of a Gaussian with `mean` and `sigma`, minus margin `xi`.

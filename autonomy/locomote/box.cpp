@@ -5,8 +5,8 @@
 
 namespace mite::locomote {
 
-Problems Box::validate() const {
-  Problems problems;
+sim::Problems Box::validate() const {
+  sim::Problems problems;
   if (lower.size() == 0) problems.push_back("lower: expected at least one dimension, got none");
   if (upper.size() != lower.size()) {
     problems.push_back("upper: expected " + std::to_string(lower.size()) + " values like lower, got " +
@@ -14,7 +14,7 @@ Problems Box::validate() const {
     return problems;
   }
   for (Eigen::Index j = 0; j < lower.size(); ++j)
-    require_ordered(problems, "lower/" + std::to_string(j), lower(j), "upper/" + std::to_string(j), upper(j));
+    sim::require_ordered(problems, "lower/" + std::to_string(j), lower(j), "upper/" + std::to_string(j), upper(j));
   return problems;
 }
 

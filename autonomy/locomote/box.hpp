@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::locomote {
@@ -16,7 +16,7 @@ struct Box {
 
   Eigen::Index dimensions() const { return lower.size(); }
   // At least one dimension, equal sizes, finite, lower < upper in every dimension.
-  Problems validate() const;
+  sim::Problems validate() const;
   bool contains(const Eigen::VectorXd& point) const;
   Eigen::VectorXd clamp(const Eigen::VectorXd& point) const;
   // Maps the box onto [0, 1]^d and back.

@@ -8,22 +8,22 @@
 
 namespace mite::locomote {
 
-Problems DataFilterParams::validate() const {
-  Problems problems;
-  require_at_least(problems, "subset_size", subset_size, 1);
-  require_at_least(problems, "max_iterations", max_iterations, 1);
+sim::Problems DataFilterParams::validate() const {
+  sim::Problems problems;
+  sim::require_at_least(problems, "subset_size", subset_size, 1);
+  sim::require_at_least(problems, "max_iterations", max_iterations, 1);
   return problems;
 }
 
-Problems DataFilterParams::validate_for(Eigen::Index row_count) const {
-  Problems problems = validate();
-  require_at_most_available(problems, "subset_size", subset_size, row_count, "rows");
+sim::Problems DataFilterParams::validate_for(Eigen::Index row_count) const {
+  sim::Problems problems = validate();
+  sim::require_at_most_available(problems, "subset_size", subset_size, row_count, "rows");
   return problems;
 }
 
 DataFilterResult representative_subset(const Eigen::MatrixXd& rows, const DataFilterParams& params,
                                        sim::RandomStream& rng) {
-  throw_if_any(params.validate_for(rows.rows()), "representative_subset");
+  sim::throw_if_any(params.validate_for(rows.rows()), "representative_subset");
   DataFilterResult result;
   const Eigen::Index n = rows.rows();
   const Eigen::Index d = rows.cols();

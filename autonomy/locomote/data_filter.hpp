@@ -8,7 +8,7 @@
 
 #include "autonomy/locomote/kmeans.hpp"
 #include "autonomy/locomote/op_counts.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::locomote {
@@ -18,9 +18,9 @@ struct DataFilterParams {
   int max_iterations = 100;  // Lloyd iterations at most
   bool standardise = true;   // z-score columns before clustering
 
-  Problems validate() const;
+  sim::Problems validate() const;
   // validate() plus: subset_size no larger than the rows available.
-  Problems validate_for(Eigen::Index row_count) const;
+  sim::Problems validate_for(Eigen::Index row_count) const;
 };
 
 struct DataFilterResult {

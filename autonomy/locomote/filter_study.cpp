@@ -7,20 +7,20 @@
 
 namespace mite::locomote {
 
-Problems FilterStudyParams::validate() const {
-  Problems problems;
+sim::Problems FilterStudyParams::validate() const {
+  sim::Problems problems;
   if (subset_sizes.empty()) problems.push_back("subset_sizes: expected at least one size, got none");
   for (std::size_t i = 0; i < subset_sizes.size(); ++i)
-    require_at_least(problems, "subset_sizes/" + std::to_string(i), subset_sizes[i], 1);
-  require_at_least(problems, "models_per_size", models_per_size, 1);
-  require_at_least(problems, "kmeans_iterations", kmeans_iterations, 1);
+    sim::require_at_least(problems, "subset_sizes/" + std::to_string(i), subset_sizes[i], 1);
+  sim::require_at_least(problems, "models_per_size", models_per_size, 1);
+  sim::require_at_least(problems, "kmeans_iterations", kmeans_iterations, 1);
   return problems;
 }
 
-Problems FilterStudyParams::validate_for(Eigen::Index row_count) const {
-  Problems problems = validate();
+sim::Problems FilterStudyParams::validate_for(Eigen::Index row_count) const {
+  sim::Problems problems = validate();
   for (std::size_t i = 0; i < subset_sizes.size(); ++i)
-    require_at_most_available(problems, "subset_sizes/" + std::to_string(i), subset_sizes[i], row_count, "transitions");
+    sim::require_at_most_available(problems, "subset_sizes/" + std::to_string(i), subset_sizes[i], row_count, "transitions");
   return problems;
 }
 
@@ -36,11 +36,11 @@ double one_step_error(const DynamicsModel& model, const Transitions& validation)
 std::vector<FilterStudyPoint> run_filter_study(const Transitions& data, const Transitions& validation,
                                                const FilterStudyParams& params, const ModelTrainer& trainer,
                                                sim::RandomStream& rng) {
-  Problems problems;
-  append_nested(problems, "data", data.validate());
-  append_nested(problems, "validation", validation.validate());
-  append_nested(problems, "params", params.validate_for(data.size()));
-  throw_if_any(problems, "run_filter_study");
+  sim::Problems problems;
+  sim::append_nested(problems, "data", data.validate());
+  sim::append_nested(problems, "validation", validation.validate());
+  sim::append_nested(problems, "params", params.validate_for(data.size()));
+  sim::throw_if_any(problems, "run_filter_study");
   if (validation.states.cols() != data.states.cols() || validation.actions.cols() != data.actions.cols())
     throw std::invalid_argument("run_filter_study: validation widths differ from the data");
 

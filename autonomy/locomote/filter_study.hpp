@@ -10,7 +10,7 @@
 #include "autonomy/locomote/gp_dynamics.hpp"
 #include "autonomy/locomote/model_trainer.hpp"
 #include "autonomy/locomote/op_counts.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::locomote {
@@ -22,9 +22,9 @@ struct FilterStudyParams {
   int kmeans_iterations = 100;
   bool standardise = true;
 
-  Problems validate() const;
+  sim::Problems validate() const;
   // validate() plus: every size no larger than the data.
-  Problems validate_for(Eigen::Index row_count) const;
+  sim::Problems validate_for(Eigen::Index row_count) const;
 };
 
 enum class SubsetKind { full, filtered, random };

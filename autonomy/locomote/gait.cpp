@@ -5,25 +5,18 @@
 #include <string>
 
 namespace mite::locomote {
-namespace {
 
-void require_finite(Problems& problems, const std::string& field, double value) {
-  if (!std::isfinite(value)) problems.push_back(field + ": expected a finite number, got " + format_number(value));
-}
-
-}  // namespace
-
-Problems GaitParameters::validate() const {
-  Problems problems;
-  require_positive(problems, "frequency_hz", frequency_hz);
-  require_non_negative(problems, "swing_amplitude_rad", swing_amplitude_rad);
-  require_non_negative(problems, "lift_amplitude_rad", lift_amplitude_rad);
-  require_finite(problems, "swing_offset_rad", swing_offset_rad);
-  require_finite(problems, "lift_offset_rad", lift_offset_rad);
-  require_finite(problems, "lift_lead_rad", lift_lead_rad);
+sim::Problems GaitParameters::validate() const {
+  sim::Problems problems;
+  sim::require_positive(problems, "frequency_hz", frequency_hz);
+  sim::require_non_negative(problems, "swing_amplitude_rad", swing_amplitude_rad);
+  sim::require_non_negative(problems, "lift_amplitude_rad", lift_amplitude_rad);
+  sim::require_finite(problems, "swing_offset_rad", swing_offset_rad);
+  sim::require_finite(problems, "lift_offset_rad", lift_offset_rad);
+  sim::require_finite(problems, "lift_lead_rad", lift_lead_rad);
   if (swing_phases_rad.empty()) problems.push_back("swing_phases_rad: expected one phase per leg, got none");
   for (std::size_t i = 0; i < swing_phases_rad.size(); ++i)
-    require_finite(problems, "swing_phases_rad/" + std::to_string(i), swing_phases_rad[i]);
+    sim::require_finite(problems, "swing_phases_rad/" + std::to_string(i), swing_phases_rad[i]);
   return problems;
 }
 
@@ -53,26 +46,26 @@ Eigen::VectorXd joint_targets(const GaitParameters& gait, double time_s) {
   return targets;
 }
 
-Problems GaitSearchSpace::validate() const {
-  Problems problems;
-  require_at_least(problems, "legs", legs, 1);
-  require_ordered(problems, "min_frequency_hz", min_frequency_hz, "max_frequency_hz", max_frequency_hz);
-  if (min_frequency_hz <= 0.0) require_positive(problems, "min_frequency_hz", min_frequency_hz);
-  require_ordered(problems, "min_swing_amplitude_rad", min_swing_amplitude_rad, "max_swing_amplitude_rad",
+sim::Problems GaitSearchSpace::validate() const {
+  sim::Problems problems;
+  sim::require_at_least(problems, "legs", legs, 1);
+  sim::require_ordered(problems, "min_frequency_hz", min_frequency_hz, "max_frequency_hz", max_frequency_hz);
+  if (min_frequency_hz <= 0.0) sim::require_positive(problems, "min_frequency_hz", min_frequency_hz);
+  sim::require_ordered(problems, "min_swing_amplitude_rad", min_swing_amplitude_rad, "max_swing_amplitude_rad",
                   max_swing_amplitude_rad);
-  if (min_swing_amplitude_rad < 0.0) require_non_negative(problems, "min_swing_amplitude_rad", min_swing_amplitude_rad);
-  require_ordered(problems, "min_lift_amplitude_rad", min_lift_amplitude_rad, "max_lift_amplitude_rad",
+  if (min_swing_amplitude_rad < 0.0) sim::require_non_negative(problems, "min_swing_amplitude_rad", min_swing_amplitude_rad);
+  sim::require_ordered(problems, "min_lift_amplitude_rad", min_lift_amplitude_rad, "max_lift_amplitude_rad",
                   max_lift_amplitude_rad);
-  if (min_lift_amplitude_rad < 0.0) require_non_negative(problems, "min_lift_amplitude_rad", min_lift_amplitude_rad);
-  require_ordered(problems, "min_swing_offset_rad", min_swing_offset_rad, "max_swing_offset_rad", max_swing_offset_rad);
-  require_ordered(problems, "min_lift_offset_rad", min_lift_offset_rad, "max_lift_offset_rad", max_lift_offset_rad);
-  require_ordered(problems, "min_lift_lead_rad", min_lift_lead_rad, "max_lift_lead_rad", max_lift_lead_rad);
-  if (search_phases && legs > 1) require_ordered(problems, "min_phase_rad", min_phase_rad, "max_phase_rad", max_phase_rad);
+  if (min_lift_amplitude_rad < 0.0) sim::require_non_negative(problems, "min_lift_amplitude_rad", min_lift_amplitude_rad);
+  sim::require_ordered(problems, "min_swing_offset_rad", min_swing_offset_rad, "max_swing_offset_rad", max_swing_offset_rad);
+  sim::require_ordered(problems, "min_lift_offset_rad", min_lift_offset_rad, "max_lift_offset_rad", max_lift_offset_rad);
+  sim::require_ordered(problems, "min_lift_lead_rad", min_lift_lead_rad, "max_lift_lead_rad", max_lift_lead_rad);
+  if (search_phases && legs > 1) sim::require_ordered(problems, "min_phase_rad", min_phase_rad, "max_phase_rad", max_phase_rad);
   return problems;
 }
 
 Box GaitSearchSpace::bounds() const {
-  throw_if_any(validate(), "GaitSearchSpace");
+  sim::throw_if_any(validate(), "GaitSearchSpace");
   const Eigen::Index d = dimensions();
   Box box{Eigen::VectorXd(d), Eigen::VectorXd(d)};
   box.lower.head(6) << min_frequency_hz, min_swing_amplitude_rad, min_lift_amplitude_rad, min_swing_offset_rad,

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "autonomy/locomote/box.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::locomote {
 
@@ -23,7 +23,7 @@ struct GaitParameters {
   std::vector<double> swing_phases_rad;              // one per leg
 
   int legs() const { return static_cast<int>(swing_phases_rad.size()); }
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // The trot robots/walker starts with: legs numbered pair * 2 + side, diagonal legs in phase,
@@ -55,7 +55,7 @@ struct GaitSearchSpace {
   double min_phase_rad = 0.0;
   double max_phase_rad = 2.0 * std::numbers::pi;
 
-  Problems validate() const;
+  sim::Problems validate() const;
   Eigen::Index dimensions() const { return 6 + (search_phases ? legs - 1 : 0); }
   Box bounds() const;
   // Throws std::invalid_argument if the gait has another leg count, or (without search_phases)

@@ -34,13 +34,13 @@ std::uint64_t u64(Eigen::Index v) { return static_cast<std::uint64_t>(v); }
 
 }  // namespace
 
-Problems KernelHyperparameters::validate() const {
-  Problems problems;
+sim::Problems KernelHyperparameters::validate() const {
+  sim::Problems problems;
   if (length_scales.size() == 0) problems.push_back("length_scales: expected at least one length scale, got none");
   for (Eigen::Index j = 0; j < length_scales.size(); ++j)
-    require_positive(problems, "length_scales/" + std::to_string(j), length_scales(j));
-  require_positive(problems, "signal_variance", signal_variance);
-  require_positive(problems, "noise_variance", noise_variance);
+    sim::require_positive(problems, "length_scales/" + std::to_string(j), length_scales(j));
+  sim::require_positive(problems, "signal_variance", signal_variance);
+  sim::require_positive(problems, "noise_variance", noise_variance);
   return problems;
 }
 
@@ -54,7 +54,7 @@ double kernel_value(KernelKind kind, const KernelHyperparameters& h, const Eigen
 GaussianProcess::GaussianProcess(KernelKind kind, const KernelHyperparameters& hyperparameters,
                                  const Eigen::MatrixXd& inputs, const Eigen::VectorXd& targets)
     : kind_(kind), hyperparameters_(hyperparameters), inputs_(inputs) {
-  throw_if_any(hyperparameters.validate(), "GaussianProcess");
+  sim::throw_if_any(hyperparameters.validate(), "GaussianProcess");
   const Eigen::Index n = inputs.rows();
   const Eigen::Index d = inputs.cols();
   if (n == 0) throw std::invalid_argument("GaussianProcess: expected at least one data point");
@@ -162,23 +162,23 @@ double GaussianProcess::observation_noise_variance() const {
   return hyperparameters_.noise_variance * target_scale_ * target_scale_;
 }
 
-Problems GpFitParams::validate() const {
-  Problems problems;
-  require_at_least(problems, "random_starts", random_starts, 0);
-  append_nested(problems, "search", search.validate());
-  require_positive(problems, "min_length_scale", min_length_scale);
-  require_positive(problems, "min_signal_variance", min_signal_variance);
-  require_positive(problems, "min_noise_variance", min_noise_variance);
-  require_in_range(problems, "max_length_scale", max_length_scale, min_length_scale, 1e12);
-  require_in_range(problems, "max_signal_variance", max_signal_variance, min_signal_variance, 1e12);
-  require_in_range(problems, "max_noise_variance", max_noise_variance, min_noise_variance, 1e12);
+sim::Problems GpFitParams::validate() const {
+  sim::Problems problems;
+  sim::require_at_least(problems, "random_starts", random_starts, 0);
+  sim::append_nested(problems, "search", search.validate());
+  sim::require_positive(problems, "min_length_scale", min_length_scale);
+  sim::require_positive(problems, "min_signal_variance", min_signal_variance);
+  sim::require_positive(problems, "min_noise_variance", min_noise_variance);
+  sim::require_in(problems, "max_length_scale", max_length_scale, min_length_scale, 1e12);
+  sim::require_in(problems, "max_signal_variance", max_signal_variance, min_signal_variance, 1e12);
+  sim::require_in(problems, "max_noise_variance", max_noise_variance, min_noise_variance, 1e12);
   return problems;
 }
 
 GpFitResult fit_gaussian_process(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& targets,
                                  const GpFitParams& params, sim::RandomStream& rng,
                                  const std::optional<KernelHyperparameters>& warm_start) {
-  throw_if_any(params.validate(), "fit_gaussian_process");
+  sim::throw_if_any(params.validate(), "fit_gaussian_process");
   if (inputs.rows() == 0) throw std::invalid_argument("fit_gaussian_process: expected at least one data point");
   const Eigen::Index d = inputs.cols();
 

@@ -7,7 +7,7 @@
 
 #include "autonomy/locomote/nelder_mead.hpp"
 #include "autonomy/locomote/op_counts.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::locomote {
@@ -21,7 +21,7 @@ struct KernelHyperparameters {
   double signal_variance = 1.0;
   double noise_variance = 1e-4;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 // k(a, b) for one pair of points.
@@ -79,7 +79,7 @@ struct GpFitParams {
   double min_noise_variance = 1e-8;
   double max_noise_variance = 1.0;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct GpFitResult {

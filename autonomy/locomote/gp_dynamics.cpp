@@ -6,8 +6,8 @@
 
 namespace mite::locomote {
 
-Problems Transitions::validate() const {
-  Problems problems;
+sim::Problems Transitions::validate() const {
+  sim::Problems problems;
   if (states.rows() == 0) problems.push_back("states: expected at least one transition, got none");
   if (actions.rows() != states.rows())
     problems.push_back("actions: expected " + std::to_string(states.rows()) + " rows like states, got " +
@@ -48,10 +48,10 @@ GpDynamicsModel::GpDynamicsModel(Standardiser inputs, std::vector<GaussianProces
       fit_ops_(fit_ops) {}
 
 GpDynamicsModel GpDynamicsModel::fit(const Transitions& data, const GpFitParams& params, sim::RandomStream& rng) {
-  Problems problems;
-  append_nested(problems, "data", data.validate());
-  append_nested(problems, "params", params.validate());
-  throw_if_any(problems, "GpDynamicsModel::fit");
+  sim::Problems problems;
+  sim::append_nested(problems, "data", data.validate());
+  sim::append_nested(problems, "params", params.validate());
+  sim::throw_if_any(problems, "GpDynamicsModel::fit");
   const Eigen::MatrixXd raw = data.state_action_rows();
   Standardiser standardiser = fit_standardiser(raw);
   const Eigen::MatrixXd inputs = standardiser.apply(raw);

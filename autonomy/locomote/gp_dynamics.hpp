@@ -21,7 +21,7 @@ struct Transitions {
 
   Eigen::Index size() const { return states.rows(); }
   // Non-empty, same row counts, next_states as wide as states, all values finite.
-  Problems validate() const;
+  sim::Problems validate() const;
   // (state, action) side by side: the rows the data filter clusters.
   Eigen::MatrixXd state_action_rows() const;
   Transitions subset(const std::vector<Eigen::Index>& rows) const;

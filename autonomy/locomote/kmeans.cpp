@@ -69,21 +69,21 @@ RowMajor seed_centroids(const RowMajor& points, int clusters, sim::RandomStream&
 
 }  // namespace
 
-Problems KMeansParams::validate() const {
-  Problems problems;
-  require_at_least(problems, "clusters", clusters, 1);
-  require_at_least(problems, "max_iterations", max_iterations, 1);
+sim::Problems KMeansParams::validate() const {
+  sim::Problems problems;
+  sim::require_at_least(problems, "clusters", clusters, 1);
+  sim::require_at_least(problems, "max_iterations", max_iterations, 1);
   return problems;
 }
 
-Problems KMeansParams::validate_for(Eigen::Index point_count) const {
-  Problems problems = validate();
-  require_at_most_available(problems, "clusters", clusters, point_count, "points");
+sim::Problems KMeansParams::validate_for(Eigen::Index point_count) const {
+  sim::Problems problems = validate();
+  sim::require_at_most_available(problems, "clusters", clusters, point_count, "points");
   return problems;
 }
 
 KMeansResult kmeans(const Eigen::MatrixXd& points, const KMeansParams& params, sim::RandomStream& rng) {
-  throw_if_any(params.validate_for(points.rows()), "kmeans");
+  sim::throw_if_any(params.validate_for(points.rows()), "kmeans");
   const RowMajor data = to_row_major(points);
   const Eigen::Index n = data.rows;
   const Eigen::Index d = data.cols;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "autonomy/locomote/op_counts.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::locomote {
@@ -15,9 +15,9 @@ struct KMeansParams {
   int clusters = 8;
   int max_iterations = 100;
 
-  Problems validate() const;
+  sim::Problems validate() const;
   // validate() plus the checks that need the data: at least `clusters` points.
-  Problems validate_for(Eigen::Index point_count) const;
+  sim::Problems validate_for(Eigen::Index point_count) const;
 };
 
 struct KMeansResult {

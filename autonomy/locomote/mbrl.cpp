@@ -19,10 +19,10 @@ Transitions concatenate(const Transitions& a, const Transitions& b) {
 
 }  // namespace
 
-Problems MbrlParams::validate() const {
-  Problems problems;
-  append_nested(problems, "filter", filter.validate());
-  append_nested(problems, "distill", distill.validate());
+sim::Problems MbrlParams::validate() const {
+  sim::Problems problems;
+  sim::append_nested(problems, "filter", filter.validate());
+  sim::append_nested(problems, "distill", distill.validate());
   return problems;
 }
 
@@ -32,14 +32,14 @@ ModelBasedLearner::ModelBasedLearner(const MbrlParams& params, ModelTrainer trai
                                      const Box& controller_bounds, const sim::RandomStream& rng)
     : params_(params), trainer_(std::move(trainer)), make_policy_(std::move(make_policy)), reward_(std::move(reward)),
       initial_states_(std::move(initial_states)), controller_bounds_(controller_bounds), rng_(rng) {
-  Problems problems = params.validate();
-  append_nested(problems, "controller_bounds", controller_bounds.validate());
+  sim::Problems problems = params.validate();
+  sim::append_nested(problems, "controller_bounds", controller_bounds.validate());
   if (initial_states_.rows() < 1) problems.push_back("initial_states: expected at least one state, got none");
-  throw_if_any(problems, "ModelBasedLearner");
+  sim::throw_if_any(problems, "ModelBasedLearner");
 }
 
 void ModelBasedLearner::add_transitions(const Transitions& batch) {
-  throw_if_any(batch.validate(), "ModelBasedLearner::add_transitions");
+  sim::throw_if_any(batch.validate(), "ModelBasedLearner::add_transitions");
   if (stored_.size() > 0 && (batch.states.cols() != stored_.states.cols() || batch.actions.cols() != stored_.actions.cols()))
     throw std::invalid_argument("ModelBasedLearner::add_transitions: batch widths differ from the stored data");
   stored_ = concatenate(stored_, batch);

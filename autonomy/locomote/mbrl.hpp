@@ -24,7 +24,7 @@ struct MbrlParams {
   DataFilterParams filter;  // f(D): stored data are filtered down to filter.subset_size rows
   DistillParams distill;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct MbrlIterationReport {

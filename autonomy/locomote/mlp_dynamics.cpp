@@ -53,18 +53,18 @@ std::uint64_t u64(std::int64_t v) { return static_cast<std::uint64_t>(v); }
 
 }  // namespace
 
-Problems MlpDynamicsParams::validate() const {
-  Problems problems;
+sim::Problems MlpDynamicsParams::validate() const {
+  sim::Problems problems;
   if (hidden_units.empty()) problems.push_back("hidden_units: expected at least one hidden layer, got none");
   for (std::size_t i = 0; i < hidden_units.size(); ++i)
-    require_at_least(problems, "hidden_units/" + std::to_string(i), hidden_units[i], 1);
-  require_at_least(problems, "ensemble_size", ensemble_size, 1);
-  require_at_least(problems, "epochs", epochs, 1);
-  require_at_least(problems, "batch_size", batch_size, 1);
-  require_positive(problems, "learning_rate", learning_rate);
-  require_non_negative(problems, "weight_decay", weight_decay);
+    sim::require_at_least(problems, "hidden_units/" + std::to_string(i), hidden_units[i], 1);
+  sim::require_at_least(problems, "ensemble_size", ensemble_size, 1);
+  sim::require_at_least(problems, "epochs", epochs, 1);
+  sim::require_at_least(problems, "batch_size", batch_size, 1);
+  sim::require_positive(problems, "learning_rate", learning_rate);
+  sim::require_non_negative(problems, "weight_decay", weight_decay);
   if (probabilistic)
-    require_ordered(problems, "min_log_variance", min_log_variance, "max_log_variance", max_log_variance);
+    sim::require_ordered(problems, "min_log_variance", min_log_variance, "max_log_variance", max_log_variance);
   return problems;
 }
 
@@ -200,10 +200,10 @@ MlpDynamicsEnsemble::~MlpDynamicsEnsemble() = default;
 
 MlpDynamicsEnsemble MlpDynamicsEnsemble::train(const Transitions& data, const MlpDynamicsParams& params,
                                                sim::RandomStream& rng) {
-  Problems problems;
-  append_nested(problems, "data", data.validate());
-  append_nested(problems, "params", params.validate());
-  throw_if_any(problems, "MlpDynamicsEnsemble::train");
+  sim::Problems problems;
+  sim::append_nested(problems, "data", data.validate());
+  sim::append_nested(problems, "params", params.validate());
+  sim::throw_if_any(problems, "MlpDynamicsEnsemble::train");
 
   MlpDynamicsEnsemble model;
   model.state_dimension_ = data.states.cols();

@@ -12,7 +12,7 @@
 #include "autonomy/locomote/dynamics_model.hpp"
 #include "autonomy/locomote/gp_dynamics.hpp"
 #include "autonomy/locomote/op_counts.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 #include "autonomy/locomote/standardise.hpp"
 #include "autonomy/nn/layers.hpp"
 #include "autonomy/nn/safetensors.hpp"
@@ -34,7 +34,7 @@ struct MlpDynamicsParams {
   double min_log_variance = -10.0;
   double max_log_variance = 1.0;
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 class MlpDynamicsEnsemble final : public DynamicsModel {

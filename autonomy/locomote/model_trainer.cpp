@@ -3,7 +3,7 @@
 namespace mite::locomote {
 
 ModelTrainer gp_model_trainer(const GpFitParams& params) {
-  throw_if_any(params.validate(), "gp_model_trainer");
+  sim::throw_if_any(params.validate(), "gp_model_trainer");
   return [params](const Transitions& data, sim::RandomStream& rng, OpCounts& ops) -> std::unique_ptr<DynamicsModel> {
     auto model = std::make_unique<GpDynamicsModel>(GpDynamicsModel::fit(data, params, rng));
     ops += model->fit_ops();
@@ -12,7 +12,7 @@ ModelTrainer gp_model_trainer(const GpFitParams& params) {
 }
 
 ModelTrainer mlp_model_trainer(const MlpDynamicsParams& params) {
-  throw_if_any(params.validate(), "mlp_model_trainer");
+  sim::throw_if_any(params.validate(), "mlp_model_trainer");
   return [params](const Transitions& data, sim::RandomStream& rng, OpCounts& ops) -> std::unique_ptr<DynamicsModel> {
     auto model = std::make_unique<MlpDynamicsEnsemble>(MlpDynamicsEnsemble::train(data, params, rng));
     ops += model->training_ops();

@@ -9,18 +9,18 @@
 
 namespace mite::locomote {
 
-Problems NelderMeadParams::validate() const {
-  Problems problems;
-  require_at_least(problems, "max_evaluations", max_evaluations, 1);
-  require_in_range(problems, "initial_step", initial_step, 1e-12, 1.0);
-  require_non_negative(problems, "tolerance", tolerance);
+sim::Problems NelderMeadParams::validate() const {
+  sim::Problems problems;
+  sim::require_at_least(problems, "max_evaluations", max_evaluations, 1);
+  sim::require_in(problems, "initial_step", initial_step, 1e-12, 1.0);
+  sim::require_non_negative(problems, "tolerance", tolerance);
   return problems;
 }
 
 NelderMeadResult nelder_mead_minimise(const std::function<double(const Eigen::VectorXd&)>& objective,
                                       const Eigen::VectorXd& start, const Eigen::VectorXd& lower,
                                       const Eigen::VectorXd& upper, const NelderMeadParams& params) {
-  throw_if_any(params.validate(), "nelder_mead_minimise");
+  sim::throw_if_any(params.validate(), "nelder_mead_minimise");
   const Eigen::Index d = start.size();
   if (lower.size() != d || upper.size() != d || (lower.array() > upper.array()).any())
     throw std::invalid_argument("nelder_mead_minimise: bounds must match the start and have lower <= upper");

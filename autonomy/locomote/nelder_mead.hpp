@@ -4,7 +4,7 @@
 #include <Eigen/Dense>
 #include <functional>
 
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::locomote {
 
@@ -13,7 +13,7 @@ struct NelderMeadParams {
   double initial_step = 0.1;      // simplex edge, as a fraction of each box side
   double tolerance = 1e-10;       // stop when best and worst vertex values differ by less
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct NelderMeadResult {

@@ -1,6 +1,9 @@
 #pragma once
-// What a locomotion algorithm did, in operations; energy/ turns these into joules.
+// What a locomotion algorithm did, in operations, with its own detail (the model calls);
+// ops() gives the kernel's vocabulary (sim/op_counts.hpp) that energy/ turns into joules.
 #include <cstdint>
+
+#include "sim/op_counts.hpp"
 
 namespace mite::locomote {
 
@@ -24,6 +27,16 @@ struct OpCounts {
   }
   friend OpCounts operator+(OpCounts a, const OpCounts& b) { return a += b; }
   friend bool operator==(const OpCounts&, const OpCounts&) = default;
+
+  // What energy/ prices: MACs at fp32, element-wise ops and comparisons as counted; the model
+  // calls are detail for reports (their MACs are already in multiply_accumulates).
+  sim::OpCounts ops() const {
+    sim::OpCounts counts;
+    counts.macs_fp32 = static_cast<std::int64_t>(multiply_accumulates);
+    counts.elementwise_ops = static_cast<std::int64_t>(elementwise);
+    counts.comparisons = static_cast<std::int64_t>(comparisons);
+    return counts;
+  }
 };
 
 }  // namespace mite::locomote

@@ -5,20 +5,20 @@
 
 namespace mite::locomote {
 
-Problems RandomShootingParams::validate() const {
-  Problems problems;
-  require_at_least(problems, "horizon", horizon, 1);
-  require_at_least(problems, "candidates", candidates, 1);
-  require_in_range(problems, "discount", discount, 0.0, 1.0);
+sim::Problems RandomShootingParams::validate() const {
+  sim::Problems problems;
+  sim::require_at_least(problems, "horizon", horizon, 1);
+  sim::require_at_least(problems, "candidates", candidates, 1);
+  sim::require_in(problems, "discount", discount, 0.0, 1.0);
   return problems;
 }
 
 ShootingPlan plan_random_shooting(const DynamicsModel& model, const TransitionReward& reward,
                                   const Eigen::VectorXd& state, const Box& action_bounds,
                                   const RandomShootingParams& params, sim::RandomStream& rng) {
-  Problems problems = params.validate();
-  append_nested(problems, "action_bounds", action_bounds.validate());
-  throw_if_any(problems, "plan_random_shooting");
+  sim::Problems problems = params.validate();
+  sim::append_nested(problems, "action_bounds", action_bounds.validate());
+  sim::throw_if_any(problems, "plan_random_shooting");
   if (state.size() != model.state_dimension() || action_bounds.dimensions() != model.action_dimension())
     throw std::invalid_argument("plan_random_shooting: state or action dimension differs from the model");
 

@@ -9,7 +9,7 @@
 #include "autonomy/locomote/box.hpp"
 #include "autonomy/locomote/dynamics_model.hpp"
 #include "autonomy/locomote/op_counts.hpp"
-#include "autonomy/locomote/problems.hpp"
+#include "sim/problems.hpp"
 #include "sim/random.hpp"
 
 namespace mite::locomote {
@@ -23,7 +23,7 @@ struct RandomShootingParams {
   int candidates = 500;    // sequences sampled per plan
   double discount = 1.0;   // reward at step t is weighted by discount^t
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct ShootingPlan {

@@ -5,9 +5,9 @@
 namespace mite::locomote {
 
 Policy gait_policy(const GaitParameters& gait, double control_period_s) {
-  Problems problems = gait.validate();
-  require_positive(problems, "control_period_s", control_period_s);
-  throw_if_any(problems, "gait_policy");
+  sim::Problems problems = gait.validate();
+  sim::require_positive(problems, "control_period_s", control_period_s);
+  sim::throw_if_any(problems, "gait_policy");
   return [gait, control_period_s](const Eigen::VectorXd&, int step) {
     return joint_targets(gait, static_cast<double>(step) * control_period_s);
   };
@@ -45,12 +45,12 @@ RolloutResult rollout(const DynamicsModel& model, const Policy& policy, const Tr
   return result;
 }
 
-Problems DistillParams::validate() const {
-  Problems problems;
-  require_at_least(problems, "evaluations", evaluations, 1);
-  require_at_least(problems, "horizon", horizon, 1);
-  require_in_range(problems, "discount", discount, 0.0, 1.0);
-  append_nested(problems, "search", search.validate());
+sim::Problems DistillParams::validate() const {
+  sim::Problems problems;
+  sim::require_at_least(problems, "evaluations", evaluations, 1);
+  sim::require_at_least(problems, "horizon", horizon, 1);
+  sim::require_in(problems, "discount", discount, 0.0, 1.0);
+  sim::append_nested(problems, "search", search.validate());
   return problems;
 }
 
@@ -59,7 +59,7 @@ DistillResult distill_controller(const DynamicsModel& model,
                                  const TransitionReward& reward, const Eigen::MatrixXd& initial_states,
                                  const Box& parameter_bounds, const DistillParams& params,
                                  const sim::RandomStream& rng) {
-  throw_if_any(params.validate(), "distill_controller");
+  sim::throw_if_any(params.validate(), "distill_controller");
   if (initial_states.rows() < 1) throw std::invalid_argument("distill_controller: expected at least one initial state");
   OpCounts rollout_ops;
   const Objective mean_return = [&](const Eigen::VectorXd& parameters) {

@@ -40,7 +40,7 @@ struct DistillParams {
   double discount = 1.0;
   BayesOptParams search;     // goal is forced to maximise
 
-  Problems validate() const;
+  sim::Problems validate() const;
 };
 
 struct DistillResult {

@@ -17,4 +17,4 @@ add_library(mite_navigate
   view_correspondences.cpp
 )
 target_include_directories(mite_navigate PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mite_navigate PUBLIC mite_sim ${MITE_OPENCV_LIBS} Eigen3::Eigen PRIVATE mite_image_codecs)
+target_link_libraries(mite_navigate PUBLIC mite_kernel ${MITE_OPENCV_LIBS} Eigen3::Eigen PRIVATE mite_image_codecs)

@@ -6,15 +6,8 @@
 
 namespace mite::navigate {
 
-namespace {
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  return s;
-}
-}  // namespace
-
-std::vector<std::string> DynamicThresholdParams::validate() const {
-  std::vector<std::string> problems;
+sim::Problems DynamicThresholdParams::validate() const {
+  sim::Problems problems;
   const bool explicit_range = count_lo != 0 || count_hi != 0;
   if (explicit_range && (count_lo == 0 || count_hi < count_lo)) {
     problems.push_back("count_lo, count_hi: expected 0 < count_lo <= count_hi (or both 0 to scale the reference range), got " +
@@ -26,12 +19,12 @@ std::vector<std::string> DynamicThresholdParams::validate() const {
   }
   if (reference_width <= 0) problems.push_back("reference_width: expected a positive integer, got " + std::to_string(reference_width));
   if (reference_height <= 0) problems.push_back("reference_height: expected a positive integer, got " + std::to_string(reference_height));
-  if (!(up_rate > 1.0) || !std::isfinite(up_rate)) problems.push_back("up_rate: expected a finite number > 1, got " + num(up_rate));
-  if (!(down_rate > 0.0 && down_rate < 1.0)) problems.push_back("down_rate: expected a number in (0, 1), got " + num(down_rate));
-  if (!(min_threshold > 0.0) || !std::isfinite(min_threshold)) problems.push_back("min_threshold: expected a finite number > 0, got " + num(min_threshold));
-  if (!(max_threshold >= min_threshold) || !std::isfinite(max_threshold)) problems.push_back("max_threshold: expected a finite number >= min_threshold, got " + num(max_threshold));
+  if (!(up_rate > 1.0) || !std::isfinite(up_rate)) problems.push_back("up_rate: expected a finite number > 1, got " + sim::format_number(up_rate));
+  if (!(down_rate > 0.0 && down_rate < 1.0)) problems.push_back("down_rate: expected a number in (0, 1), got " + sim::format_number(down_rate));
+  sim::require_positive(problems, "min_threshold", min_threshold);
+  if (!(max_threshold >= min_threshold) || !std::isfinite(max_threshold)) problems.push_back("max_threshold: expected a finite number >= min_threshold, got " + sim::format_number(max_threshold));
   if (!(initial_threshold >= min_threshold && initial_threshold <= max_threshold)) {
-    problems.push_back("initial_threshold: expected a number in [min_threshold, max_threshold], got " + num(initial_threshold));
+    problems.push_back("initial_threshold: expected a number in [min_threshold, max_threshold], got " + sim::format_number(initial_threshold));
   }
   return problems;
 }

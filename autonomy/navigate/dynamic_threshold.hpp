@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/problems.hpp"
+
 namespace mite::navigate {
 
 struct CountRange {
@@ -29,7 +31,7 @@ struct DynamicThresholdParams {
   double max_threshold = 255.0;
 
   // Problems with the values, each naming the field; empty when valid.
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 // Parameters for thresholding Leaky-SLIPD scores, which are trained towards N(0, 1).

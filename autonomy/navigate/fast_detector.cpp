@@ -11,11 +11,9 @@
 
 namespace mite::navigate {
 
-std::vector<std::string> FastParams::validate() const {
-  std::vector<std::string> problems;
-  if (threshold < 0 || threshold > 255) {
-    problems.push_back("threshold: expected an integer in [0, 255], got " + std::to_string(threshold));
-  }
+sim::Problems FastParams::validate() const {
+  sim::Problems problems;
+  sim::require_int_in(problems, "threshold", threshold, 0, 255);
   return problems;
 }
 

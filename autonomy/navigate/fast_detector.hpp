@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "autonomy/navigate/op_counts.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::navigate {
 
@@ -29,7 +30,7 @@ struct FastParams {
   bool count_work = true;  // run the counting pass (costs about one extra scalar FAST pass)
 
   // Problems with the values, each naming the field; empty when valid.
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 struct KeypointDetection {

@@ -21,25 +21,22 @@ std::optional<DetectorKind> parse_detector_kind(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<std::string> DetectorConfig::validate() const {
-  std::vector<std::string> problems;
-  auto prefixed = [&](const std::string& prefix, const std::vector<std::string>& inner) {
-    for (const auto& p : inner) problems.push_back(prefix + "/" + p);
-  };
+sim::Problems DetectorConfig::validate() const {
+  sim::Problems problems;
   switch (kind) {
     case DetectorKind::fast:
-      prefixed("fast", fast.validate());
+      sim::append_nested(problems, "fast", fast.validate());
       break;
     case DetectorKind::fast_dt:
-      prefixed("fast", fast.validate());
-      prefixed("dynamic_threshold", dynamic_threshold.validate());
+      sim::append_nested(problems, "fast", fast.validate());
+      sim::append_nested(problems, "dynamic_threshold", dynamic_threshold.validate());
       if (dynamic_threshold.max_threshold > 255.0) {
         problems.push_back("dynamic_threshold/max_threshold: FAST thresholds are at most 255");
       }
       break;
     case DetectorKind::slipd:
-      prefixed("slipd_mask", slipd_mask.validate());
-      prefixed("slipd_threshold", slipd_threshold.validate());
+      sim::append_nested(problems, "slipd_mask", slipd_mask.validate());
+      sim::append_nested(problems, "slipd_threshold", slipd_threshold.validate());
       break;
   }
   return problems;

@@ -12,6 +12,7 @@
 #include "autonomy/navigate/dynamic_threshold.hpp"
 #include "autonomy/navigate/fast_detector.hpp"
 #include "autonomy/navigate/slipd.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::navigate {
 
@@ -30,7 +31,7 @@ struct DetectorConfig {
   bool slipd_dynamic_threshold = true;            // false: fixed slipd_threshold.initial_threshold
 
   // Problems with the values, each naming the field (with its sub-struct); empty when valid.
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 struct DetectorState {

@@ -3,6 +3,8 @@
 // energy/ turns them into joules. Each field documents the rule used to count it.
 #include <cstdint>
 
+#include "sim/op_counts.hpp"
+
 namespace mite::navigate {
 
 // Work of one keypoint detection on one image.
@@ -55,6 +57,12 @@ struct VoStepWork {
   RansacWork ransac;
 
   VoStepWork& operator+=(const VoStepWork& other);
+  // What energy/ prices, by the counting rule of docs/TASKS.md (fp32 throughout): detector MACs
+  // as they are; Lucas-Kanade 2 MACs per window-pixel visit (the gradient-times-residual
+  // products); 15 MACs per Sampson residual and 12 per cheirality triangulation; one
+  // element-wise op per pyramid pixel built; the detector's and non-maximum suppression's
+  // comparisons.
+  sim::OpCounts ops() const;
 };
 
 inline DetectorWork& DetectorWork::operator+=(const DetectorWork& o) {
@@ -86,6 +94,15 @@ inline VoStepWork& VoStepWork::operator+=(const VoStepWork& o) {
   tracker += o.tracker;
   ransac += o.ransac;
   return *this;
+}
+
+inline sim::OpCounts VoStepWork::ops() const {
+  sim::OpCounts counts;
+  counts.macs_fp32 = static_cast<std::int64_t>(detector.macs + 2 * tracker.window_pixel_visits +
+                                               15 * ransac.residual_evaluations + 12 * ransac.triangulations);
+  counts.elementwise_ops = static_cast<std::int64_t>(tracker.pyramid_pixels);
+  counts.comparisons = static_cast<std::int64_t>(detector.comparisons + detector.nms_comparisons);
+  return counts;
 }
 
 }  // namespace mite::navigate

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/problems.hpp"
+
 namespace mite::navigate {
 
 struct PinholeIntrinsics {
@@ -17,12 +19,12 @@ struct PinholeIntrinsics {
   cv::Matx33d matrix() const { return {fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0}; }
 
   // Problems with the values, each naming the field; empty when valid.
-  std::vector<std::string> validate() const {
-    std::vector<std::string> problems;
-    if (!(fx > 0.0) || !std::isfinite(fx)) problems.push_back("fx: expected a finite number > 0");
-    if (!(fy > 0.0) || !std::isfinite(fy)) problems.push_back("fy: expected a finite number > 0");
-    if (!std::isfinite(cx)) problems.push_back("cx: expected a finite number");
-    if (!std::isfinite(cy)) problems.push_back("cy: expected a finite number");
+  sim::Problems validate() const {
+    sim::Problems problems;
+    sim::require_positive(problems, "fx", fx);
+    sim::require_positive(problems, "fy", fy);
+    sim::require_finite(problems, "cx", cx);
+    sim::require_finite(problems, "cy", cy);
     return problems;
   }
 };

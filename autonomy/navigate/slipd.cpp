@@ -13,12 +13,12 @@ std::size_t SlipdMask::nonzero_count() const {
   return n;
 }
 
-std::vector<std::string> SlipdMask::validate() const {
-  std::vector<std::string> problems;
+sim::Problems SlipdMask::validate() const {
+  sim::Problems problems;
   if (patch_size < 3 || patch_size > 31 || patch_size % 2 == 0) {
     problems.push_back("patch_size: expected an odd integer in [3, 31], got " + std::to_string(patch_size));
   }
-  if (!(leak >= 0.0 && leak < 1.0)) problems.push_back("leak: expected a number in [0, 1), got " + std::to_string(leak));
+  if (!(leak >= 0.0 && leak < 1.0)) problems.push_back("leak: expected a number in [0, 1), got " + sim::format_number(leak));
   const auto expected = static_cast<std::size_t>(patch_size) * static_cast<std::size_t>(patch_size);
   if (patch_size > 0 && weights.size() != expected) {
     problems.push_back("weights: expected " + std::to_string(expected) + " values (patch_size squared), got " +

@@ -12,6 +12,7 @@
 
 #include "autonomy/navigate/fast_detector.hpp"
 #include "autonomy/navigate/op_counts.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::navigate {
 
@@ -22,7 +23,7 @@ struct SlipdMask {
 
   std::size_t nonzero_count() const;
   // Problems with the values, each naming the field; empty when valid.
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 // The normalised value of an 8-bit intensity.

@@ -46,18 +46,18 @@ PatchPairs extract_patch_pairs(const cv::Mat& image1, const cv::Mat& image2,
   return pairs;
 }
 
-std::vector<std::string> SlipdTrainParams::validate() const {
-  std::vector<std::string> problems;
+sim::Problems SlipdTrainParams::validate() const {
+  sim::Problems problems;
   if (patch_size < 3 || patch_size > 31 || patch_size % 2 == 0) {
     problems.push_back("patch_size: expected an odd integer in [3, 31], got " + std::to_string(patch_size));
   }
-  if (!(leak >= 0.0 && leak < 1.0)) problems.push_back("leak: expected a number in [0, 1), got " + std::to_string(leak));
-  if (!(l1_weight >= 0.0) || !std::isfinite(l1_weight)) problems.push_back("l1_weight: expected a finite number >= 0");
-  if (!(kl_weight >= 0.0) || !std::isfinite(kl_weight)) problems.push_back("kl_weight: expected a finite number >= 0");
-  if (!(learning_rate > 0.0) || !std::isfinite(learning_rate)) problems.push_back("learning_rate: expected a finite number > 0");
-  if (epochs < 0) problems.push_back("epochs: expected an integer >= 0, got " + std::to_string(epochs));
-  if (finetune_epochs < 0) problems.push_back("finetune_epochs: expected an integer >= 0, got " + std::to_string(finetune_epochs));
-  if (batch_size < 2) problems.push_back("batch_size: expected an integer >= 2, got " + std::to_string(batch_size));
+  if (!(leak >= 0.0 && leak < 1.0)) problems.push_back("leak: expected a number in [0, 1), got " + sim::format_number(leak));
+  sim::require_non_negative(problems, "l1_weight", l1_weight);
+  sim::require_non_negative(problems, "kl_weight", kl_weight);
+  sim::require_positive(problems, "learning_rate", learning_rate);
+  sim::require_at_least(problems, "epochs", epochs, 0);
+  sim::require_at_least(problems, "finetune_epochs", finetune_epochs, 0);
+  sim::require_at_least(problems, "batch_size", batch_size, 2);
   if (nonzeros < 1 || (patch_size > 0 && nonzeros > patch_size * patch_size)) {
     problems.push_back("nonzeros: expected an integer in [1, patch_size^2], got " + std::to_string(nonzeros));
   }

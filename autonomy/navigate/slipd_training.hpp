@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "autonomy/navigate/slipd.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::navigate {
 
@@ -45,7 +46,7 @@ struct SlipdTrainParams {
   std::uint64_t seed = 1;    // initial weights and batch order
 
   // Problems with the values, each naming the field; empty when valid.
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 struct SlipdObjective {

@@ -91,8 +91,8 @@ AbsoluteTrajectoryError absolute_trajectory_error(const Trajectory& estimate, co
   return ate;
 }
 
-std::vector<std::string> RelativeErrorParams::validate() const {
-  std::vector<std::string> problems;
+sim::Problems RelativeErrorParams::validate() const {
+  sim::Problems problems;
   if (lengths.empty()) problems.push_back("lengths: expected at least one sub-sequence length");
   for (std::size_t i = 0; i < lengths.size(); ++i) {
     if (!(lengths[i] > 0.0) || !std::isfinite(lengths[i])) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "autonomy/navigate/trajectory.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::navigate {
 
@@ -55,7 +56,7 @@ struct RelativeErrorParams {
   std::size_t step = 10;  // first frames of sub-sequences are this many frames apart (KITTI's)
 
   // Problems with the values, each naming the field; empty when valid.
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 struct RelativeError {

@@ -13,17 +13,15 @@
 
 namespace mite::navigate {
 
-std::vector<std::string> KltParams::validate() const {
-  std::vector<std::string> problems;
+sim::Problems KltParams::validate() const {
+  sim::Problems problems;
   if (window != 0 && (window < 3 || window > 101)) {
     problems.push_back("window: expected 0 (by detector) or an integer in [3, 101], got " + std::to_string(window));
   }
-  if (pyramid_levels < 0 || pyramid_levels > 8) {
-    problems.push_back("pyramid_levels: expected an integer in [0, 8], got " + std::to_string(pyramid_levels));
-  }
-  if (max_iterations < 1) problems.push_back("max_iterations: expected an integer >= 1, got " + std::to_string(max_iterations));
-  if (!(epsilon > 0.0) || !std::isfinite(epsilon)) problems.push_back("epsilon: expected a finite number > 0");
-  if (!(max_error >= 0.0) || !std::isfinite(max_error)) problems.push_back("max_error: expected a finite number >= 0");
+  sim::require_int_in(problems, "pyramid_levels", pyramid_levels, 0, 8);
+  sim::require_at_least(problems, "max_iterations", max_iterations, 1);
+  sim::require_positive(problems, "epsilon", epsilon);
+  sim::require_non_negative(problems, "max_error", max_error);
   return problems;
 }
 
@@ -32,26 +30,23 @@ int klt_window_for(const KltParams& klt, DetectorKind detector) {
   return detector == DetectorKind::slipd ? 24 : 16;
 }
 
-std::vector<std::string> EssentialRansacParams::validate() const {
-  std::vector<std::string> problems;
+sim::Problems EssentialRansacParams::validate() const {
+  sim::Problems problems;
   if (!(confidence > 0.0 && confidence < 1.0)) problems.push_back("confidence: expected a number in (0, 1)");
-  if (!(threshold_px > 0.0) || !std::isfinite(threshold_px)) problems.push_back("threshold_px: expected a finite number > 0");
-  if (max_iterations < 1) problems.push_back("max_iterations: expected an integer >= 1, got " + std::to_string(max_iterations));
+  sim::require_positive(problems, "threshold_px", threshold_px);
+  sim::require_at_least(problems, "max_iterations", max_iterations, 1);
   if (seed > 0x7fffffffu) problems.push_back("seed: expected an integer in [0, 2^31 - 1], got " + std::to_string(seed));
   return problems;
 }
 
-std::vector<std::string> VoParams::validate() const {
-  std::vector<std::string> problems;
-  auto prefixed = [&](const std::string& prefix, const std::vector<std::string>& inner) {
-    for (const auto& p : inner) problems.push_back(prefix + "/" + p);
-  };
-  prefixed("camera", camera.validate());
-  prefixed("detector", detector.validate());
-  prefixed("klt", klt.validate());
-  prefixed("ransac", ransac.validate());
+sim::Problems VoParams::validate() const {
+  sim::Problems problems;
+  sim::append_nested(problems, "camera", camera.validate());
+  sim::append_nested(problems, "detector", detector.validate());
+  sim::append_nested(problems, "klt", klt.validate());
+  sim::append_nested(problems, "ransac", ransac.validate());
   if (min_inliers < 5) problems.push_back("min_inliers: expected an integer >= 5 (the essential matrix needs 5 points)");
-  if (!(min_scale >= 0.0) || !std::isfinite(min_scale)) problems.push_back("min_scale: expected a finite number >= 0");
+  sim::require_non_negative(problems, "min_scale", min_scale);
   return problems;
 }
 

@@ -19,6 +19,7 @@
 #include "autonomy/navigate/op_counts.hpp"
 #include "autonomy/navigate/pinhole_camera.hpp"
 #include "autonomy/navigate/trajectory.hpp"
+#include "sim/problems.hpp"
 
 namespace mite::navigate {
 
@@ -46,7 +47,7 @@ struct KltParams {
   // noise level: set it per scenario.
   double max_error = 0.0;
 
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 // The window VO tracks with: KltParams::window, or when it is 0 the detector's own. FAST's
@@ -63,7 +64,7 @@ struct EssentialRansacParams {
   int max_iterations = 1000;
   std::uint32_t seed = 0;  // USAC's random generator state, set on every call
 
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 struct VoParams {
@@ -78,7 +79,7 @@ struct VoParams {
   std::size_t min_inliers = 8;  // fewer pose inliers than this: the pose is not updated
   double min_scale = 0.0;       // scale <= min_scale: the pose is not updated (robot at rest)
 
-  std::vector<std::string> validate() const;
+  sim::Problems validate() const;
 };
 
 struct VoState {

@@ -1,5 +1,6 @@
 # mite_nn: tensors, layers (forward, backward, counts), optimisers, safetensors I/O.
-# Eigen for the products; nlohmann_json only to parse safetensors headers.
+# Eigen for the products; nlohmann_json only to parse safetensors headers; the kernel (sim/) for
+# bounded file reads and random streams, never the physics engine (checked at configure time).
 find_package(Threads REQUIRED)
 add_library(mite_nn
   tensor.cpp
@@ -22,4 +23,4 @@ add_library(mite_nn
   memory.cpp
 )
 target_include_directories(mite_nn PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mite_nn PUBLIC Eigen3::Eigen mite_sim Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(mite_nn PUBLIC Eigen3::Eigen mite_kernel Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

@@ -6,7 +6,7 @@ ModelCounts summarise(std::vector<LayerCount> layers, std::int64_t peak_activati
   ModelCounts totals;
   for (const LayerCount& layer : layers) {
     totals.macs += layer.macs;
-    if (layer.macs) totals.macs_by_precision[layer.mac_precision] += layer.macs;
+    totals.ops.macs(layer.mac_precision) += layer.macs;
     totals.paper_macs += layer.paper_macs;
     totals.parameters += layer.parameters;
     for (const auto& [kind, count] : layer.elementwise) {
@@ -15,6 +15,7 @@ ModelCounts summarise(std::vector<LayerCount> layers, std::int64_t peak_activati
     }
     totals.total_activation_bytes += shape_numel(layer.output_shape) * 4;
   }
+  totals.ops.elementwise_ops = totals.elementwise_total;
   totals.layers = std::move(layers);
   totals.peak_activation_bytes = peak_activation_bytes;
   return totals;

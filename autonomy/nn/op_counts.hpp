@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "autonomy/nn/tensor.hpp"
+#include "sim/op_counts.hpp"
 
 namespace mite::nn {
 
@@ -30,7 +31,7 @@ struct LayerCount {
   Shape input_shape;
   Shape output_shape;
   std::int64_t macs = 0;        // true multiply-accumulates (conv and linear only)
-  std::string mac_precision = "f32";  // "f32", or "int8" for int8 x int8 -> int32
+  sim::Precision mac_precision = sim::Precision::fp32;  // int8 for int8 x int8 -> int32
   ElementwiseCounts elementwise;
   std::int64_t parameters = 0;  // trainable values (BN running statistics are buffers)
   std::int64_t paper_macs = 0;  // THOP 2020 convention, see specs/microbotnet.md
@@ -40,7 +41,9 @@ struct LayerCount {
 struct ModelCounts {
   std::vector<LayerCount> layers;
   std::int64_t macs = 0;
-  std::map<std::string, std::int64_t> macs_by_precision;
+  // What energy/ prices: the MACs by precision, and every element-wise operation (a max pool's
+  // compares among them) as one.
+  sim::OpCounts ops;
   std::int64_t paper_macs = 0;
   std::int64_t parameters = 0;
   ElementwiseCounts elementwise;

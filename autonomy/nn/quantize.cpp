@@ -56,7 +56,7 @@ std::vector<float> widen(const std::vector<std::int8_t>& values) { return {value
 
 void add_int8_counts(LayerCount& c, const Shape& input, std::int64_t macs, bool bias) {
   c.macs = macs;
-  c.mac_precision = "int8";
+  c.mac_precision = sim::Precision::int8;
   c.paper_macs = macs + (bias ? shape_numel(c.output_shape) : 0);
   c.elementwise["quantize"] = shape_numel(input);
   c.elementwise["dequantize"] = shape_numel(c.output_shape);

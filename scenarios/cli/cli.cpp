@@ -318,6 +318,8 @@ int run_cli(int argc, char** argv) {
       classify::TrainJob job;
       try {
         job = classify::read_train_job(train_config);
+      } catch (const classify::TrainConfigError& e) {
+        throw InputError(e.problems());  // every problem, each naming the file and JSON pointer
       } catch (const std::invalid_argument& e) {
         throw InputError({e.what()});  // read_train_job names the file
       }

@@ -110,13 +110,12 @@ struct RobotConfig {
   robots::WalkerParams walker;
   QuadrotorConfig quadrotor;
   robots::RigParams rig;
-  robots::RadioParams radio;  // the device; `link` is its view for placement estimates
+  robots::RadioParams radio;  // the device; its link rates (sim::LinkParams) time placements
   std::optional<ImuConfig> imu;
   std::optional<CameraSetup> camera;
   energy::CostModel prices;
   std::optional<energy::BatteryParams> battery;  // absent: an unlimited supply
-  energy::ProcessorParams processor;
-  energy::LinkParams link;
+  sim::ProcessorParams processor;
   std::vector<TaskConfig> tasks;
 };
 

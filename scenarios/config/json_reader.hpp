@@ -13,13 +13,15 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "sim/problems.hpp"
+
 namespace mite::scenarios {
 
 using Json = nlohmann::json;
 
 // All problems found in one document.
 struct Problems {
-  std::vector<std::string> messages;
+  sim::Problems messages;  // each "<JSON pointer>: <message>", the kernel's vocabulary
   // When set, every key pattern read is recorded here (array indices as `*`), so a test can
   // check that docs/SCENARIOS.md documents each one.
   std::set<std::string>* key_patterns = nullptr;
@@ -53,8 +55,9 @@ void add_field_problems(Problems& problems, const std::string& path, std::size_t
 std::string json_pointer_escape(const std::string& key);
 // A short rendering of a JSON value for messages: `-1`, `"abc"`, `an object`, `an array`.
 std::string describe_value(const Json& value);
-// The candidate nearest to `word` by edit distance, if near enough to be a likely typo.
-std::optional<std::string> did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+// The candidate nearest to `word` by edit distance, if near enough to be a likely typo: the
+// kernel's one rule (sim/problems.hpp), for unknown keys and unknown choices alike.
+using sim::did_you_mean;
 
 class ArrayReader;
 

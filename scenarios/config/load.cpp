@@ -283,15 +283,10 @@ ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& proble
     if (robot.kind != "body") kind_prices.actuator_efficiency = devices.actuator_efficiency;
     robot.prices = read_prices(r.object("prices"), problems, kind_prices);
     if (robot.kind == "body" || r.has("battery")) robot.battery = read_battery(r.object("battery"), problems);
-    else robot.battery = energy::BatteryParams{devices.battery.capacity_j};
-    robot.processor = read_processor(r.object("processor"),
-                                     robot.kind == "body" ? default_robot_processor()
-                                                          : energy::ProcessorParams{devices.processor.macs_per_second,
-                                                                                    devices.processor.elementwise_ops_per_second},
+    else robot.battery = energy::BatteryParams{devices.battery_capacity_j};
+    robot.processor = read_processor(r.object("processor"), robot.kind == "body" ? default_robot_processor() : devices.processor,
                                      problems);
     robot.radio = read_radio(r.object("radio"), problems);
-    robot.link = energy::LinkParams{robot.radio.bitrate_bps, robot.radio.header_bits_per_packet,
-                                    robot.radio.payload_bits_per_packet, robot.radio.latency};
     robot.imu = read_imu(r.object("imu"), robot.kind == "walker" || robot.kind == "quadrotor", problems);
     robot.camera = read_camera(r.object("camera"), devices.camera, problems);
     robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, files, classifiers, problems);

@@ -56,14 +56,14 @@ std::optional<energy::BatteryParams> read_battery(ObjectReader o, Problems& prob
   return b;
 }
 
-energy::ProcessorParams read_processor(ObjectReader o, const energy::ProcessorParams& fallback, Problems& problems) {
+sim::ProcessorParams read_processor(ObjectReader o, const sim::ProcessorParams& fallback, Problems& problems) {
   const std::size_t before = problems.messages.size();
-  energy::ProcessorParams p;
+  sim::ProcessorParams p;
   p.macs_per_second = o.number("macs_per_second", fallback.macs_per_second, Range::left_open(0.0, 1e18));
   p.elementwise_ops_per_second =
       o.number("elementwise_ops_per_second", fallback.elementwise_ops_per_second, Range::left_open(0.0, 1e18));
   o.finish();
-  add_field_problems(problems, o.path(), before, energy::validate(p));
+  add_field_problems(problems, o.path(), before, p.validate());
   return p;
 }
 
@@ -168,7 +168,7 @@ VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<C
 energy::BaseStation read_base_station(ObjectReader o, bool& shared_channel, Problems& problems) {
   energy::BaseStation b;
   // Assumption (docs/SCENARIOS.md): a laptop-class CPU, ~100 GMAC/s.
-  b.processor = read_processor(o.object("processor"), energy::ProcessorParams{100e9, 100e9}, problems);
+  b.processor = read_processor(o.object("processor"), sim::ProcessorParams{100e9, 100e9}, problems);
   b.prices = read_prices(o.object("prices"), problems);
   ObjectReader channel = o.object("channel");
   shared_channel = channel.boolean("shared", false);
@@ -177,6 +177,6 @@ energy::BaseStation read_base_station(ObjectReader o, bool& shared_channel, Prob
   return b;
 }
 
-energy::ProcessorParams default_robot_processor() { return {kRobotMacsPerSecond, kRobotMacsPerSecond}; }
+sim::ProcessorParams default_robot_processor() { return {kRobotMacsPerSecond, kRobotMacsPerSecond}; }
 
 }  // namespace mite::scenarios

@@ -18,8 +18,8 @@ namespace mite::scenarios {
 energy::CostModel read_prices(ObjectReader prices, Problems& problems, const energy::CostModel& defaults = {});
 std::optional<energy::BatteryParams> read_battery(ObjectReader battery, Problems& problems);
 // A robot's processor when the scenario gives none (an assumption, see docs/SCENARIOS.md).
-energy::ProcessorParams default_robot_processor();
-energy::ProcessorParams read_processor(ObjectReader processor, const energy::ProcessorParams& fallback, Problems& problems);
+sim::ProcessorParams default_robot_processor();
+sim::ProcessorParams read_processor(ObjectReader processor, const sim::ProcessorParams& fallback, Problems& problems);
 // `camera` is the robot's camera, if any (frame-driven tasks need one); `files` resolves
 // relative file names (SLIPD masks).
 // `loaded`: the classifier weights the scenario has read so far (read_cards.hpp).

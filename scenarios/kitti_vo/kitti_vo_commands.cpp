@@ -35,7 +35,7 @@ json report_json(const KittiVoConfig& c, const KittiVoResult& r, double wall_s) 
   const auto frames = static_cast<std::int64_t>(r.estimate.size());
   const auto per_frame = [frames](double v) { return frames ? v / static_cast<double>(frames) : 0.0; };
   const energy::Femtojoules camera_fj = energy::price(energy::pixel_read_usage("camera", r.pixels_read), c.prices);
-  const energy::Femtojoules compute_fj = energy::price_all(energy::compute_usages("vo", vo_compute_work(r.work)), c.prices);
+  const energy::Femtojoules compute_fj = energy::price_all(energy::compute_usages("vo", r.work.ops()), c.prices);
   json row = {
       {"schema", "mite.vo_report/1"},
       {"mite_version", build_info::version},

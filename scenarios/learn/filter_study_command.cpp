@@ -55,8 +55,8 @@ sim::Time read_time(ObjectReader& o, const std::string& key, double fallback_s) 
 void check_multiple(Problems& problems, const std::string& path, sim::Time value, sim::Time step, const char* step_name) {
   if (value < step || value % step != 0)
     problems.add(path, std::string("expected a whole number (>= 1) of ") + step_name + " (" +
-                           locomote::format_number(sim::to_seconds(step)) + " s), got " +
-                           locomote::format_number(sim::to_seconds(value)));
+                           sim::format_number(sim::to_seconds(step)) + " s), got " +
+                           sim::format_number(sim::to_seconds(value)));
 }
 
 void read_data(ObjectReader data, FilterStudyExperiment& e, Problems& problems) {

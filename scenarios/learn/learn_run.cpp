@@ -22,14 +22,6 @@ constexpr std::int64_t kBitsPerValue = 32;  // transitions and gait parameters g
 
 double joules(energy::Femtojoules fj) { return static_cast<double>(fj) / static_cast<double>(energy::kFemtojoulesPerJoule); }
 
-energy::ComputeWork compute_work(const locomote::OpCounts& ops) {
-  energy::ComputeWork work;
-  work.macs_fp32 = static_cast<std::int64_t>(ops.multiply_accumulates);
-  work.elementwise_ops = static_cast<std::int64_t>(ops.elementwise);
-  work.comparisons = static_cast<std::int64_t>(ops.comparisons);
-  return work;
-}
-
 // Row k's action is the gait of the segment interval k fell in.
 locomote::Transitions transitions_of(const Eigen::MatrixXd& states, const std::vector<Eigen::VectorXd>& segments,
                                      int intervals_per_segment) {
@@ -50,7 +42,7 @@ class LearningRobot {
  public:
   LearningRobot(const LearnScenario& scenario, LearnRunResult& result)
       : scenario_(scenario), robot_(scenario.base.robots.front()), result_(result) {
-    if (robot_.battery) result_.account = energy::EnergyAccount(*robot_.battery);
+    result_.account = robot_.battery ? energy::EnergyAccount(robot_.prices, *robot_.battery) : energy::EnergyAccount(robot_.prices);
     const auto& prices = robot_.prices;
     if (prices.idle_power_w > 0.0) result_.account.set_draw(0, energy::Category::idle, "base", prices.idle_power_w);
   }
@@ -71,14 +63,13 @@ class LearningRobot {
         energy::Femtojoules& done = charged[w.component];
         if (total > done)
           result_.account.charge(start + t, energy::Usage{energy::Category::actuation, w.component,
-                                                          energy::Unit::mechanical_femtojoule, total - done},
-                                 robot_.prices);
+                                                          energy::Unit::mechanical_femtojoule, total - done});
         done = std::max(done, total);
       }
       locomote::OpCounts interval_ops;
       interval_ops.multiply_accumulates = per_step.multiply_accumulates * static_cast<std::uint64_t>(steps);
       interval_ops.elementwise = per_step.elementwise * static_cast<std::uint64_t>(steps);
-      result_.account.charge(start + t, energy::compute_usages("gait", compute_work(interval_ops)), robot_.prices);
+      result_.account.charge(start + t, energy::compute_usages("gait", interval_ops.ops()));
     };
     set_trial_draws(start, true);
     WalkerTrialResult r = run(segments, intervals_per_segment, hook);
@@ -105,22 +96,22 @@ class LearningRobot {
   void pay_for_learning(const locomote::OpCounts& ops, long long new_transitions, Eigen::Index controller_size,
                         Eigen::Index row_width, LearnIterationRecord& record) {
     energy::TaskWork work;
-    work.compute = compute_work(ops);
+    work.compute = ops.ops();
     work.input_bits = new_transitions * row_width * kBitsPerValue;
     work.output_bits = controller_size * kBitsPerValue;
     const energy::PlacementEstimates e = energy::estimate_placements(
-        "learn", work, robot_.prices, robot_.processor, robot_.link, scenario_.base.base_station);
+        "learn", work, result_.account, robot_.processor, robot_.radio, scenario_.base.base_station);
     record.onboard_estimate_j = joules(e.onboard.energy);
     record.offload_estimate_j = joules(e.offload.energy);
     const energy::Femtojoules before = result_.account.ledger().total();
     const sim::Time started = now_;
     if (scenario_.learn.placement == energy::Placement::onboard) {
-      result_.account.charge(now_, e.onboard.usages, robot_.prices);
+      result_.account.charge(now_, e.onboard.usages);
       now_ += e.onboard.latency;
     } else {
-      result_.account.charge(now_, e.offload.uplink, robot_.prices);
+      result_.account.charge(now_, e.offload.uplink);
       now_ += e.offload.uplink_time + e.offload.remote_compute_time;
-      result_.account.charge(now_, e.offload.downlink, robot_.prices);
+      result_.account.charge(now_, e.offload.downlink);
       now_ += e.offload.downlink_time;
       record.base_station_energy_j = joules(e.offload.base_station_energy);
     }

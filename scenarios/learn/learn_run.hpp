@@ -64,7 +64,7 @@ struct LearnRunResult {
   double best_distance_m = 0.0;  // over the trials that held one gait throughout
   nlohmann::json model;  // the last trained model (JSON, see learn_model_json.hpp); null for random search
   std::optional<nn::SafetensorsFile> model_weights;  // the last MLP ensemble's weights (model.safetensors)
-  energy::EnergyAccount account;
+  energy::EnergyAccount account{energy::CostModel{}};  // the robot's, once the run starts
   sim::Time end_time = 0;
   std::optional<double> depleted_at_s;  // learning stopped: the battery ran out
   long long physics_steps = 0;

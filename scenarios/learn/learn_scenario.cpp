@@ -82,17 +82,17 @@ LearnSettings read_learn(ObjectReader learn, sim::Time dt, int legs, Problems& p
   {
     if (s.control_interval < dt || s.control_interval % dt != 0)
       problems.add(path + "/control_interval_s", "expected a whole number (>= 1) of physics steps of " +
-                                                     locomote::format_number(sim::to_seconds(dt)) + " s, got " +
-                                                     locomote::format_number(interval_s));
+                                                     sim::format_number(sim::to_seconds(dt)) + " s, got " +
+                                                     sim::format_number(interval_s));
     else if (s.trial < s.control_interval)
-      problems.add(path + "/trial_s", "expected at least one control interval (" + locomote::format_number(interval_s) +
-                                          " s), got " + locomote::format_number(trial_s));
+      problems.add(path + "/trial_s", "expected at least one control interval (" + sim::format_number(interval_s) +
+                                          " s), got " + sim::format_number(trial_s));
     else if (s.random_gait_hold < s.control_interval || s.random_gait_hold % s.control_interval != 0 ||
              s.random_gait_hold > s.trial)
       problems.add(path + "/random_gait_hold_s", "expected a whole number of control intervals (" +
-                                                     locomote::format_number(interval_s) + " s) up to trial_s (" +
-                                                     locomote::format_number(trial_s) + " s), got " +
-                                                     locomote::format_number(hold_s));
+                                                     sim::format_number(interval_s) + " s) up to trial_s (" +
+                                                     sim::format_number(trial_s) + " s), got " +
+                                                     sim::format_number(hold_s));
   }
   if (!has_horizon) s.distill.horizon = std::max(1, s.transitions_per_trial());
   const long long collected = static_cast<long long>(s.total_trials()) * s.transitions_per_trial();

@@ -94,7 +94,7 @@ struct ClassifyRun {
   // Frames with a card big enough (each one an inference), and what became of their answers:
   // scored when delivered, counted as lost when a transfer ran out of retries.
   std::int64_t frames_with_card = 0, classified = 0, correct = 0, lost = 0;
-  energy::ComputeWork work;  // summed over the inferences, as counted for the ledger
+  sim::OpCounts work;  // summed over the inferences, as counted for the ledger
 };
 
 // One robot's run state: its model in the world, devices, energy account and tasks.
@@ -123,8 +123,7 @@ struct RobotRun {
   robots::SharedChannel* channel = nullptr;  // the base station's shared channel, if the scenario has one
 
   RobotResources resources(const energy::BaseStation& base) {
-    return RobotResources{account.get(), &config->prices, &config->processor, &config->link, &base, &config->radio,
-                          radio_loss.get(), channel};
+    return RobotResources{account.get(), &config->processor, &base, &config->radio, radio_loss.get(), channel};
   }
 };
 
@@ -238,8 +237,7 @@ void charge_actuation(RunState& run, RobotRun& robot) {
     energy::Femtojoules& done = robot.work_charged[w.component];
     if (total <= done) continue;
     robot.account->charge(run.scheduler.now(),
-                          energy::Usage{energy::Category::actuation, w.component, energy::Unit::mechanical_femtojoule, total - done},
-                          robot.config->prices);
+                          energy::Usage{energy::Category::actuation, w.component, energy::Unit::mechanical_femtojoule, total - done});
     done = total;
     charged = true;
   }
@@ -304,7 +302,7 @@ void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const E
   vo.work += step.work;
 
   energy::TaskWork work;
-  work.compute = vo_compute_work(step.work);
+  work.compute = step.work.ops();
   work.compute.macs_fp32 += static_cast<std::int64_t>(inertial_samples * navigate::kInertialMacsPerSample);
   work.input_bits = static_cast<std::int64_t>(robot.frame.pixels.size()) * 8;  // the frame goes up
   work.output_bits = 12 * 32;                                                    // a 3x4 float pose comes back
@@ -322,15 +320,10 @@ void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const E
       });
 }
 
-energy::ComputeWork classifier_work(const classify::FrameClassification& c) {
-  energy::ComputeWork w;
-  const auto precision = [&](const char* name) {
-    const auto it = c.network->macs_by_precision.find(name);
-    return it == c.network->macs_by_precision.end() ? std::int64_t{0} : it->second;
-  };
-  w.macs_fp32 = precision("f32");
-  w.macs_int8 = precision("int8");
-  w.elementwise_ops = c.network->elementwise_total + c.resample_adds;
+// The network's counts, plus the adds of resampling the frame to its input.
+sim::OpCounts classifier_work(const classify::FrameClassification& c) {
+  sim::OpCounts w = c.network->ops;
+  w.elementwise_ops += c.resample_adds;
   return w;
 }
 
@@ -423,8 +416,7 @@ void expose_camera(RunState& run, RobotRun& robot) {
   if (run.kitti)
     run.kitti->add_frame(static_cast<std::size_t>(&robot - run.robots.data()), run.scheduler.now(), robot.frame, camera_pose(run, robot));
   ++robot.exposures;
-  robot.account->charge(run.scheduler.now(), energy::pixel_read_usage("camera", static_cast<std::int64_t>(e.counts.pixels_read)),
-                        robot.config->prices);
+  robot.account->charge(run.scheduler.now(), energy::pixel_read_usage("camera", static_cast<std::int64_t>(e.counts.pixels_read)));
   reschedule_depletion(run, robot);
   if (!robot.alive) return;
   const Eigen::Isometry3d pose = camera_pose(run, robot);
@@ -448,8 +440,8 @@ void start_robot(RunState& run, RobotRun& robot, const RobotConfig& config) {
   robot.config = &config;
   robot.model = make_robot_model(*run.world, config);
   robot.body = robot.model->body();
-  robot.account = config.battery ? std::make_unique<energy::EnergyAccount>(*config.battery)
-                                 : std::make_unique<energy::EnergyAccount>();
+  robot.account = config.battery ? std::make_unique<energy::EnergyAccount>(config.prices, *config.battery)
+                                 : std::make_unique<energy::EnergyAccount>(config.prices);
   robot.account->on_depleted([&run, &robot](sim::Time at) { on_depleted(run, robot, at); });
   robot.radio_loss = std::make_unique<sim::RandomStream>(run.config->seed, "robot/" + config.name + "/radio/loss");
   if (config.imu) {

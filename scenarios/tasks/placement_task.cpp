@@ -10,7 +10,7 @@ PlacementTask::PlacementTask(std::string component, energy::PlacementPolicy poli
 energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy::TaskWork& work, const RobotResources& robot,
                                         const std::function<void()>& after_charge, ResultCallback on_result) {
   const sim::Time now = scheduler.now();
-  const auto estimates = energy::estimate_placements(component_, work, *robot.prices, *robot.processor, *robot.link,
+  const auto estimates = energy::estimate_placements(component_, work, *robot.account, *robot.processor, *robot.radio,
                                                      *robot.base_station);
   const energy::PlacementConditions conditions{robot.account->battery_fraction(), /*link_up=*/true};
   // On a shared channel the offload would first wait out the backlog ahead of its uplink: the
@@ -25,9 +25,8 @@ energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy:
                  pending_.end());
   energy::TaskTally* tally = &tally_;
   energy::EnergyAccount* account = robot.account;
-  const energy::CostModel* prices = robot.prices;
   // Every charge for the task goes through here, so the tally's `paid` is what the ledger booked.
-  const auto pay = [tally, account, prices](sim::Time at, const auto& usage) { energy::record_paid(*tally, account->charge(at, usage, *prices)); };
+  const auto pay = [tally, account](sim::Time at, const auto& usage) { energy::record_paid(*tally, account->charge(at, usage)); };
   if (placement == energy::Placement::onboard) {
     if (!estimates.onboard.usages.empty()) pay(now, estimates.onboard.usages);
     after_charge();
@@ -49,11 +48,11 @@ energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy:
     // Retransmitted bits take air time at the sender's overhead, as the first ones do.
     const auto retry_time = [&](const robots::Transmission& t, std::int64_t first_try_bits, double overhead) {
       const std::int64_t extra = t.bits_sent - first_try_bits;
-      return extra > 0 ? energy::duration_for(energy::bits_on_air(extra, overhead), robot.link->bitrate_bps) : sim::Time{0};
+      return extra > 0 ? sim::duration_for(energy::bits_on_air(extra, overhead), robot.radio->bitrate_bps) : sim::Time{0};
     };
-    const sim::Time up_retry = retry_time(up, energy::frame_bits(work.input_bits, *robot.link), robot.prices->networking_overhead);
+    const sim::Time up_retry = retry_time(up, energy::frame_bits(work.input_bits, *robot.radio), robot.account->prices().networking_overhead);
     const sim::Time down_retry =
-        retry_time(down, energy::frame_bits(work.output_bits, *robot.link), robot.base_station->prices.networking_overhead);
+        retry_time(down, energy::frame_bits(work.output_bits, *robot.radio), robot.base_station->prices.networking_overhead);
     const sim::Time latency = estimates.offload.latency + up_retry + down_retry;
     pay(now, uplink);
     after_charge();
@@ -74,7 +73,7 @@ energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy:
       return placement;
     }
     // Shared channel: each direction holds it for its air time, retransmissions included.
-    const sim::Time up_air = energy::duration_for(estimates.offload.uplink_bits_on_air, robot.link->bitrate_bps) + up_retry;
+    const sim::Time up_air = sim::duration_for(estimates.offload.uplink_bits_on_air, robot.radio->bitrate_bps) + up_retry;
     const sim::Time up_wait = robot.channel->request(now, up_air).wait;
     energy::record_uplink_wait(tally_, up_wait);
     const bool downlink_on_air = up.delivered && estimates.offload.downlink_bits_on_air > 0;
@@ -82,7 +81,7 @@ energy::Placement PlacementTask::invoke(sim::Scheduler& scheduler, const energy:
       pending_.push_back(scheduler.schedule_at(now + latency + up_wait, deliver(latency + up_wait)));
       return placement;
     }
-    const sim::Time down_air = energy::duration_for(estimates.offload.downlink_bits_on_air, robot.link->bitrate_bps) + down_retry;
+    const sim::Time down_air = sim::duration_for(estimates.offload.downlink_bits_on_air, robot.radio->bitrate_bps) + down_retry;
     // The base station asks for the downlink slot when its result is ready.
     const sim::Time ready = now + up_wait + (latency - estimates.offload.downlink_time - down_retry);
     robots::SharedChannel* channel = robot.channel;

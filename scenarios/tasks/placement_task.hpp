@@ -23,12 +23,11 @@ namespace mite::scenarios {
 
 // What a task needs to know about the robot that runs it.
 struct RobotResources {
-  energy::EnergyAccount* account;
-  const energy::CostModel* prices;
-  const energy::ProcessorParams* processor;
-  const energy::LinkParams* link;
+  energy::EnergyAccount* account;  // bound to the robot's prices: estimates and charges alike
+  const sim::ProcessorParams* processor;
   const energy::BaseStation* base_station;
-  const robots::RadioParams* radio;  // its loss and retries decide what really goes on the air
+  // Its link rates time the transfers; its loss and retries decide what really goes on the air.
+  const robots::RadioParams* radio;
   sim::RandomStream* radio_loss;
   // The base station's shared channel, or null for a private link: with one, every transfer
   // waits for its slot (FIFO over all robots) and the adaptive rule sees the wait ahead.

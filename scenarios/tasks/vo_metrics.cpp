@@ -10,15 +10,6 @@ namespace mite::scenarios {
 
 using nlohmann::json;
 
-energy::ComputeWork vo_compute_work(const navigate::VoStepWork& w) {
-  energy::ComputeWork c;
-  c.macs_fp32 = static_cast<std::int64_t>(w.detector.macs + 2 * w.tracker.window_pixel_visits +
-                                          15 * w.ransac.residual_evaluations + 12 * w.ransac.triangulations);
-  c.elementwise_ops = static_cast<std::int64_t>(w.tracker.pyramid_pixels);
-  c.comparisons = static_cast<std::int64_t>(w.detector.comparisons + w.detector.nms_comparisons);
-  return c;
-}
-
 double path_length(const navigate::Trajectory& t) {
   double length = 0.0;
   for (std::size_t i = 1; i < t.size(); ++i) length += (t[i].translation() - t[i - 1].translation()).norm();
@@ -56,7 +47,7 @@ std::string vo_trajectory_csv(const std::vector<double>& times_s, const navigate
 }
 
 json vo_work_per_frame_json(const navigate::VoStepWork& work, std::int64_t frames) {
-  const energy::ComputeWork total = vo_compute_work(work);
+  const sim::OpCounts total = work.ops();
   const auto per_frame = [frames](auto v) { return static_cast<double>(v) / static_cast<double>(frames); };
   return {{"detector_macs", per_frame(work.detector.macs)},
           {"detector_comparisons", per_frame(work.detector.comparisons + work.detector.nms_comparisons)},

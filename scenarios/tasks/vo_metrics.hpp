@@ -14,12 +14,6 @@
 
 namespace mite::scenarios {
 
-// What one VO step did, as compute work. Counting rules (docs/TASKS.md): detector MACs as they
-// are; Lucas-Kanade 2 MACs per window-pixel visit (the gradient-times-residual products);
-// 15 MACs per Sampson residual and 12 per cheirality triangulation; one element-wise op per
-// pyramid pixel built; the detector's and non-maximum suppression's comparisons.
-energy::ComputeWork vo_compute_work(const navigate::VoStepWork& w);
-
 double path_length(const navigate::Trajectory& t);
 
 // trajectory_*.csv (docs/REPORT.md): frame, time_s, truth and estimate camera positions in the

@@ -42,6 +42,21 @@ TEST(TrainJob, RejectionsNameTheJsonPointer) {
   EXPECT_EQ(message_of({{"model", 3}}), "/model: expected an object, got 3");
 }
 
+TEST(TrainJob, EveryProblemIsReportedAtOnceAsInAScenario) {
+  const json config = {{"progres_every", 1}, {"model", {{"width", 9.0}}}, {"training", {{"batch_sise", 64}, {"epochs", 0}}}};
+  try {
+    parse_train_job(config);
+    FAIL() << "expected TrainConfigError";
+  } catch (const TrainConfigError& e) {
+    const sim::Problems expected{"/progres_every: unknown key (did you mean \"progress_every\"?)",
+                                 "/model/width: expected a number in [0.05, 4], got 9.0",
+                                 "/training/batch_sise: unknown key (did you mean \"batch_size\"?)",
+                                 "/training/epochs: expected an integer in [1, 10000], got 0"};
+    EXPECT_EQ(e.problems(), expected);
+    EXPECT_EQ(std::string(e.what()), expected[0] + "\n" + expected[1] + "\n" + expected[2] + "\n" + expected[3]);
+  }
+}
+
 void write_idx(const std::string& path, std::vector<std::uint32_t> dims, const std::vector<std::uint8_t>& values) {
   std::vector<std::uint8_t> b{0, 0, 0x08, static_cast<std::uint8_t>(dims.size())};
   for (std::uint32_t d : dims)

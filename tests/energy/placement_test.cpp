@@ -13,14 +13,14 @@ BaseStation test_base_station() {
   return base;
 }
 
-const ProcessorParams kRobotProcessor{1e6, 1e7};  // 1 MMAC/s, 10 Mop/s
+const sim::ProcessorParams kRobotProcessor{1e6, 1e7};  // 1 MMAC/s, 10 Mop/s
 
 TEST(PaperArithmetic, OffloadingOneFrameTakes1_31072SecondsAt1Mbps) {
   TaskWork work;
   work.input_bits = 128 * 128 * 8;
-  const LinkParams link;  // 1 Mbit/s, no header bits, no latency: the paper's case
+  const sim::LinkParams link;  // 1 Mbit/s, no header bits, no latency: the paper's case
   const PlacementEstimates e =
-      estimate_placements("classifier", work, CostModel{}, kRobotProcessor, link, test_base_station());
+      estimate_placements("classifier", work, EnergyAccount(CostModel{}), kRobotProcessor, link, test_base_station());
   EXPECT_EQ(e.offload.uplink.count, 131'072);
   EXPECT_EQ(e.offload.uplink_bits_on_air, 1'310'720);
   EXPECT_EQ(e.offload.energy, 1'310'720'000'000);
@@ -35,7 +35,7 @@ TEST(PaperArithmetic, OnboardInferenceCosts0_782368MicrojoulesAgainst1_31072Mill
   work.compute.macs_fp32 = 782'368;
   work.input_bits = 128 * 128 * 8;
   const PlacementEstimates e =
-      estimate_placements("classifier", work, CostModel{}, kRobotProcessor, LinkParams{}, test_base_station());
+      estimate_placements("classifier", work, EnergyAccount(CostModel{}), kRobotProcessor, sim::LinkParams{}, test_base_station());
   EXPECT_EQ(e.onboard.energy, 782'368'000);
   EXPECT_EQ(joules_from_femtojoules(e.onboard.energy), 0.782368e-6);
   ASSERT_EQ(e.onboard.usages.size(), 1u);
@@ -53,7 +53,7 @@ TEST(Placement, HeadersPacketsLatencyAndRemoteComputeAddUp) {
   work.compute.comparisons = 400;
   work.input_bits = 2'500;
   work.output_bits = 10;
-  LinkParams link;
+  sim::LinkParams link;
   link.bitrate_bps = 250'000;
   link.header_bits_per_packet = 100;
   link.payload_bits_per_packet = 1'000;
@@ -65,7 +65,7 @@ TEST(Placement, HeadersPacketsLatencyAndRemoteComputeAddUp) {
   base.prices.networking_overhead = 3.0;
   base.prices.mac_int8_pj = 1.0;
 
-  const PlacementEstimates e = estimate_placements("vo", work, robot, kRobotProcessor, link, base);
+  const PlacementEstimates e = estimate_placements("vo", work, EnergyAccount(robot), kRobotProcessor, link, base);
   const OffloadEstimate& o = e.offload;
   EXPECT_EQ(o.uplink_packets, 3);
   EXPECT_EQ(o.uplink.count, 2'500 + 3 * 100);
@@ -93,27 +93,17 @@ TEST(Placement, ADirectionWithoutBitsTakesNoTime) {
   TaskWork work;
   work.input_bits = 0;
   work.output_bits = 0;
-  LinkParams link;
+  sim::LinkParams link;
   link.latency = sim::kMillisecond;
   const PlacementEstimates e =
-      estimate_placements("t", work, CostModel{}, kRobotProcessor, link, test_base_station());
+      estimate_placements("t", work, EnergyAccount(CostModel{}), kRobotProcessor, link, test_base_station());
   EXPECT_EQ(e.offload.latency, 0);
   EXPECT_EQ(e.offload.energy, 0);
   EXPECT_EQ(e.offload.uplink_packets, 0);
 }
 
-TEST(Placement, DurationsRoundUpToAWholeNanosecond) {
-  EXPECT_EQ(duration_for(1, 3.0), 333'333'334);
-  EXPECT_EQ(duration_for(3, 3.0), sim::kSecond);
-  EXPECT_EQ(duration_for(0, 3.0), 0);
-  EXPECT_EQ(duration_for(1, 1.5e9), 1);             // 0.67 ns
-  EXPECT_EQ(duration_for(1'000, 2.5), 400 * sim::kSecond);  // non-integral rate
-  EXPECT_THROW(duration_for(1, 0.0), std::invalid_argument);
-  EXPECT_THROW(duration_for(-1, 1.0), std::invalid_argument);
-}
-
 TEST(Placement, PacketsAndFrameBits) {
-  LinkParams link;
+  sim::LinkParams link;
   link.payload_bits_per_packet = 8;
   link.header_bits_per_packet = 2;
   EXPECT_EQ(packets_for(0, link), 0);
@@ -123,19 +113,19 @@ TEST(Placement, PacketsAndFrameBits) {
 }
 
 TEST(Placement, InvalidParametersAreNamed) {
-  LinkParams link;
+  sim::LinkParams link;
   link.bitrate_bps = 0.0;
   link.header_bits_per_packet = -1;
   link.payload_bits_per_packet = 0;
   link.latency = -5;
-  const auto link_problems = validate(link);
+  const auto link_problems = link.validate();
   ASSERT_EQ(link_problems.size(), 4u);
   EXPECT_EQ(link_problems[0].rfind("bitrate_bps:", 0), 0u);
   EXPECT_EQ(link_problems[1].rfind("header_bits_per_packet:", 0), 0u);
   EXPECT_EQ(link_problems[2].rfind("payload_bits_per_packet:", 0), 0u);
   EXPECT_EQ(link_problems[3].rfind("latency:", 0), 0u);
 
-  const auto processor_problems = validate(ProcessorParams{});
+  const auto processor_problems = sim::ProcessorParams{}.validate();
   ASSERT_EQ(processor_problems.size(), 2u);
   EXPECT_EQ(processor_problems[0].rfind("macs_per_second:", 0), 0u);
 
@@ -145,7 +135,7 @@ TEST(Placement, InvalidParametersAreNamed) {
   ASSERT_EQ(base_problems.size(), 1u);
   EXPECT_EQ(base_problems[0].rfind("prices/radio_rx_nj_per_bit:", 0), 0u);
   EXPECT_TRUE(validate(test_base_station()).empty());
-  EXPECT_TRUE(validate(LinkParams{}).empty());
+  EXPECT_TRUE(sim::LinkParams{}.validate().empty());
 
   AdaptiveRule rule;
   rule.min_battery_fraction = 1.5;

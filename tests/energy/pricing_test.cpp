@@ -90,8 +90,8 @@ TEST(Pricing, RefusesEnergiesBeyondTheFemtojouleRange) {
   EXPECT_THROW(price(compute_usage("c", Precision::fp32, 10'000'000), model), std::overflow_error);
 }
 
-TEST(Pricing, ComputeWorkSplitsByPrecisionInAFixedOrder) {
-  ComputeWork work;
+TEST(Pricing, OpCountsSplitByPrecisionInAFixedOrder) {
+  sim::OpCounts work;
   work.macs_fp32 = 5;
   work.macs_ternary = 7;
   work.elementwise_ops = 3;

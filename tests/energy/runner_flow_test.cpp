@@ -54,9 +54,9 @@ class Loop {
 Outcome run(PlacementPolicy policy) {
   CostModel prices;
   prices.idle_power_w = 1e-3;  // 1 mW: a 10 mJ battery lasts 10 s idling
-  EnergyAccount account(BatteryParams{10e-3});
-  const ProcessorParams processor{1e8, 1e8};
-  const LinkParams link;
+  EnergyAccount account(prices, BatteryParams{10e-3});
+  const sim::ProcessorParams processor{1e8, 1e8};
+  const sim::LinkParams link;
   BaseStation base;
   base.processor = {1e12, 1e12};
   const sim::Time period = sim::kSecond / 2;
@@ -88,16 +88,16 @@ Outcome run(PlacementPolicy policy) {
 
   std::function<void()> invoke = [&] {
     const sim::Time now = loop.now();
-    account.charge(now, pixel_read_usage("camera", 128 * 128), prices);
-    const PlacementEstimates est = estimate_placements("classifier", work, prices, processor, link, base);
+    account.charge(now, pixel_read_usage("camera", 128 * 128));
+    const PlacementEstimates est = estimate_placements("classifier", work, account, processor, link, base);
     const Placement where = choose_placement(policy, AdaptiveRule{}, {account.battery_fraction(), true}, est);
     record_invocation(out.tally, where, est);
     if (where == Placement::onboard) {
-      account.charge(now, est.onboard.usages, prices);
+      account.charge(now, est.onboard.usages);
     } else {
-      account.charge(now, est.offload.uplink, prices);
+      account.charge(now, est.offload.uplink);
       loop.at(now + est.offload.latency, [&, est] {
-        account.charge(loop.now(), est.offload.downlink, prices);
+        account.charge(loop.now(), est.offload.downlink);
         reschedule_depletion();
       });
     }

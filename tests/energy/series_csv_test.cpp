@@ -1,5 +1,5 @@
 #include "energy/series_csv.hpp"
-#include "energy/format.hpp"
+#include "sim/problems.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,10 @@ namespace mite::energy {
 namespace {
 
 TEST(EnergyCsv, WritesCumulativeJoulesPerCategory) {
-  EnergyAccount account(BatteryParams{1.0});
-  const CostModel prices;
+  EnergyAccount account(CostModel{}, BatteryParams{1.0});
   std::vector<EnergySample> samples;
   samples.push_back(account.sample(0));
-  account.charge(0, radio_tx_usage(128 * 128 * 8), prices);
+  account.charge(0, radio_tx_usage(128 * 128 * 8));
   account.set_draw(0, Category::idle, "base", 1e-3);
   samples.push_back(account.sample(sim::kSecond / 2));
   std::ostringstream out;
@@ -26,7 +25,7 @@ TEST(EnergyCsv, WritesCumulativeJoulesPerCategory) {
 }
 
 TEST(EnergyCsv, BatteryColumnIsEmptyForAnUnlimitedSupply) {
-  EnergyAccount account;
+  EnergyAccount account{CostModel{}};
   const std::vector<EnergySample> samples = {account.sample(1)};
   std::ostringstream out;
   write_energy_csv(out, samples);
@@ -34,9 +33,9 @@ TEST(EnergyCsv, BatteryColumnIsEmptyForAnUnlimitedSupply) {
 }
 
 TEST(FormatDouble, ShortestRoundTrip) {
-  EXPECT_EQ(format_double(1.31072e-3), "0.00131072");
-  EXPECT_EQ(format_double(0.1 + 0.2), "0.30000000000000004");
-  EXPECT_EQ(format_double(-1.0), "-1");
+  EXPECT_EQ(sim::format_number(1.31072e-3), "0.00131072");
+  EXPECT_EQ(sim::format_number(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(sim::format_number(-1.0), "-1");
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ TEST(BayesOpt, ProposeObserveRepeatsBitForBit) {
 
 TEST(BayesOpt, RefusesBadInput) {
   const Box inverted{Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 1.0)};
-  const Problems problems = inverted.validate();
+  const sim::Problems problems = inverted.validate();
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], "upper/1: expected a number > lower/1 (1), got 1");
   BayesOptParams params;

@@ -60,14 +60,14 @@ TEST(Gait, ValidateNamesTheField) {
   GaitParameters gait = trot_gait_parameters(4);
   gait.frequency_hz = 0.0;
   gait.swing_phases_rad[1] = NAN;
-  const Problems problems = gait.validate();
+  const sim::Problems problems = gait.validate();
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0], "frequency_hz: expected a finite number > 0, got 0");
   EXPECT_EQ(problems[1], "swing_phases_rad/1: expected a finite number, got nan");
   GaitSearchSpace space;
   space.legs = 0;
   space.max_lift_amplitude_rad = 0.01;
-  const Problems space_problems = space.validate();
+  const sim::Problems space_problems = space.validate();
   ASSERT_EQ(space_problems.size(), 2u);
   EXPECT_EQ(space_problems[0], "legs: expected an integer >= 1, got 0");
   EXPECT_EQ(space_problems[1], "max_lift_amplitude_rad: expected a number > min_lift_amplitude_rad (0.05), got 0.01");
@@ -92,10 +92,10 @@ TEST(Pid, SearchSpaceSharedAndSeparateAxes) {
 
   AttitudePidSearchSpace bad;
   bad.min_gains.ki = -1.0;
-  const Problems problems = bad.validate();
+  const sim::Problems problems = bad.validate();
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0], "min_gains/ki: expected a finite number >= 0, got -1");
-  EXPECT_EQ((AttitudePidGains{{-1, 0, 0}, {}, {}}.validate().at(0)), "roll/kp: expected a finite number >= 0, got -1");
+  EXPECT_EQ(problems[0], "min_gains/ki: expected a number in [0, 1e+09], got -1");
+  EXPECT_EQ((AttitudePidGains{{-1, 0, 0}, {}, {}}.validate().at(0)), "roll/kp: expected a number in [0, 1e+09], got -1");
 }
 
 // PID with a clamped integrator and differenced derivative, as the quadrotor's controller.

@@ -66,10 +66,10 @@ TEST(KMeans, EveryClusterNonEmptyEvenWithDuplicatePoints) {
 }
 
 TEST(KMeans, ValidateNamesTheField) {
-  const Problems zero = (KMeansParams{0, 10}.validate());
+  const sim::Problems zero = (KMeansParams{0, 10}.validate());
   ASSERT_EQ(zero.size(), 1u);
   EXPECT_EQ(zero[0], "clusters: expected an integer >= 1, got 0");
-  const Problems too_many = KMeansParams{20, 10}.validate_for(10);
+  const sim::Problems too_many = KMeansParams{20, 10}.validate_for(10);
   ASSERT_EQ(too_many.size(), 1u);
   EXPECT_EQ(too_many[0], "clusters: expected at most the 10 points available, got 20");
   EXPECT_EQ((KMeansParams{3, 0}.validate()[0]), "max_iterations: expected an integer >= 1, got 0");
@@ -119,7 +119,7 @@ TEST(DataFilter, RepresentativeSubsetHasRequestedSizeAndFlattensDensity) {
 }
 
 TEST(DataFilter, RefusesSizesLargerThanTheDataAndZero) {
-  const Problems too_large = DataFilterParams{600, 10, true}.validate_for(500);
+  const sim::Problems too_large = DataFilterParams{600, 10, true}.validate_for(500);
   ASSERT_EQ(too_large.size(), 1u);
   EXPECT_EQ(too_large[0], "subset_size: expected at most the 500 rows available, got 600");
   EXPECT_EQ((DataFilterParams{0, 10, true}.validate()[0]), "subset_size: expected an integer >= 1, got 0");

@@ -143,7 +143,7 @@ TEST(GpDynamics, RepeatsBitForBitAndRefusesBadData) {
   EXPECT_EQ(a.fit_ops(), b.fit_ops());
 
   Transitions bad{Eigen::MatrixXd::Zero(4, 2), Eigen::MatrixXd::Zero(3, 1), Eigen::MatrixXd::Zero(4, 3)};
-  const Problems problems = bad.validate();
+  const sim::Problems problems = bad.validate();
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0], "actions: expected 4 rows like states, got 3");
   EXPECT_EQ(problems[1], "next_states: expected 4 x 2 like states, got 4 x 3");

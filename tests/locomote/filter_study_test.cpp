@@ -94,7 +94,7 @@ TEST(FilterStudy, RepeatsBitForBitAndRefusesBadSizes) {
   FilterStudyParams bad = small_study();
   bad.subset_sizes = {400, 0};
   bad.models_per_size = 0;
-  const Problems problems = bad.validate_for(300);
+  const sim::Problems problems = bad.validate_for(300);
   ASSERT_EQ(problems.size(), 3u);
   EXPECT_EQ(problems[0], "subset_sizes/1: expected an integer >= 1, got 0");
   EXPECT_EQ(problems[1], "models_per_size: expected an integer >= 1, got 0");

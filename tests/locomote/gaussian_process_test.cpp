@@ -107,13 +107,13 @@ TEST(GaussianProcess, KernelsMatchTheirFormulas) {
 TEST(GaussianProcess, ValidateNamesTheField) {
   KernelHyperparameters h;
   h.length_scales = Eigen::Vector2d(1.0, -1.0);
-  const Problems problems = h.validate();
+  const sim::Problems problems = h.validate();
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], "length_scales/1: expected a finite number > 0, got -1");
   GpFitParams params;
   params.search.max_evaluations = 0;
   params.max_noise_variance = 1e-9;
-  const Problems fit_problems = params.validate();
+  const sim::Problems fit_problems = params.validate();
   ASSERT_EQ(fit_problems.size(), 2u);
   EXPECT_EQ(fit_problems[0], "search/max_evaluations: expected an integer >= 1, got 0");
   EXPECT_EQ(fit_problems[1].rfind("max_noise_variance: expected a number in [", 0), 0u);

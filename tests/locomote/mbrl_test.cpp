@@ -126,7 +126,7 @@ TEST(ModelBasedLearner, RefusesBadInput) {
   MbrlParams params;
   params.filter.subset_size = 0;
   params.distill.horizon = -3;
-  const Problems problems = params.validate();
+  const sim::Problems problems = params.validate();
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0], "filter/subset_size: expected an integer >= 1, got 0");
   EXPECT_EQ(problems[1], "distill/horizon: expected an integer >= 1, got -3");

@@ -93,7 +93,7 @@ TEST(MlpDynamics, RefusesBadParams) {
   params.hidden_units = {16, 0};
   params.ensemble_size = 0;
   params.learning_rate = -1.0;
-  const Problems problems = params.validate();
+  const sim::Problems problems = params.validate();
   ASSERT_EQ(problems.size(), 3u);
   EXPECT_EQ(problems[0], "hidden_units/1: expected an integer >= 1, got 0");
   EXPECT_EQ(problems[1], "ensemble_size: expected an integer >= 1, got 0");
@@ -153,7 +153,7 @@ TEST(MlpDynamics, RefusesInvertedLogVarianceBounds) {
   params.probabilistic = true;
   params.min_log_variance = 2.0;
   params.max_log_variance = 1.0;
-  const Problems problems = params.validate();
+  const sim::Problems problems = params.validate();
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0], "max_log_variance: expected a number > min_log_variance (2), got 1");
 }

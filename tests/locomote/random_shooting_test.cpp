@@ -80,7 +80,7 @@ TEST(RandomShooting, RepeatsBitForBitAndRefusesBadInput) {
   EXPECT_EQ(std::memcmp(a.actions.data(), b.actions.data(), sizeof(double) * static_cast<std::size_t>(a.actions.size())), 0);
   EXPECT_EQ(a.predicted_return, b.predicted_return);
 
-  const Problems problems = RandomShootingParams{0, 10, 1.5}.validate();
+  const sim::Problems problems = RandomShootingParams{0, 10, 1.5}.validate();
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0], "horizon: expected an integer >= 1, got 0");
   EXPECT_EQ(problems[1], "discount: expected a number in [0, 1], got 1.5");

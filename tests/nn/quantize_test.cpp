@@ -110,8 +110,8 @@ TEST(Int8, QuantisedModelAgreesWithFloatAndCountsInt8Macs) {
   for (std::int64_t i = 0; i < a.numel(); ++i) EXPECT_NEAR(a[i], b[i], 0.05f * range);
   const ModelCounts int8_counts = count_model(quantised, {1, 1, 12, 12});
   EXPECT_EQ(int8_counts.macs, float_counts.macs);
-  EXPECT_EQ(int8_counts.macs_by_precision.at("int8"), float_counts.macs);
-  EXPECT_EQ(int8_counts.macs_by_precision.count("f32"), 0u);
+  EXPECT_EQ(int8_counts.ops.macs_int8, float_counts.macs);
+  EXPECT_EQ(int8_counts.ops.macs_fp32, 0);
   EXPECT_GT(int8_counts.elementwise.at("quantize"), 0);
   // Integer accumulation makes the result independent of summation order: rerun gives the same bits.
   const Tensor again = quantised.forward(x, Mode::inference);

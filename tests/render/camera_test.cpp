@@ -126,14 +126,14 @@ TEST(Validate, NamesTheField) {
   camera.intrinsics.height = 5000;
   camera.intrinsics.fx = -1.0;
   camera.far_m = camera.near_m;
-  const Problems problems = camera.validate();
+  const sim::Problems problems = camera.validate();
   ASSERT_EQ(problems.size(), 4u);
   EXPECT_EQ(problems[0], "intrinsics/width: expected an integer in [1, 4096], got 0");
   EXPECT_EQ(problems[1], "intrinsics/height: expected an integer in [1, 4096], got 5000");
   EXPECT_EQ(problems[2], "intrinsics/fx: expected a number > 0, got -1");
   EXPECT_EQ(problems[3], "far_m: expected a number > 0.005, got 0.005");
   EXPECT_TRUE(CameraParams{}.validate().empty());
-  const Problems fov = FieldOfView{128, 128, 180.0}.validate();
+  const sim::Problems fov = FieldOfView{128, 128, 180.0}.validate();
   ASSERT_EQ(fov.size(), 1u);
   EXPECT_EQ(fov[0], "horizontal_deg: expected a number in (0, 180), got 180");
   EXPECT_THROW(intrinsics_from_fov({128, 128, 0.0}), std::invalid_argument);

@@ -56,7 +56,7 @@ TEST(Exposure, InvalidConfigNamesTheField) {
   CameraConfig config;
   config.camera.intrinsics.height = 0;
   config.noise.gaussian_sigma = -3.0;
-  const Problems problems = config.validate();
+  const sim::Problems problems = config.validate();
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0], "camera/intrinsics/height: expected an integer in [1, 4096], got 0");
   EXPECT_EQ(problems[1], "noise/gaussian_sigma: expected a number in [0, 255], got -3");

@@ -174,7 +174,7 @@ TEST(Noise, SameStreamSameBitsAndValidationNamesFields) {
   NoiseParams bad;
   bad.gaussian_sigma = -1.0;
   bad.random_walk = {true, 50.0, 30.0};
-  const Problems problems = bad.validate();
+  const sim::Problems problems = bad.validate();
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0], "gaussian_sigma: expected a number in [0, 255], got -1");
   EXPECT_EQ(problems[1], "random_walk/initial_sigma: expected a number in [0, 30], got 50");

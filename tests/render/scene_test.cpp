@@ -43,8 +43,8 @@ TEST(SceneValidate, NamesTheEntryAndField) {
   scaled.linear() *= 2.0;
   scene.primitives.push_back(make_sphere(scaled, 0.1, Material{}, 3));
   scene.lighting.ambient = 2.0;
-  const Problems problems = scene.validate();
-  const Problems expected = {
+  const sim::Problems problems = scene.validate();
+  const sim::Problems expected = {
       "primitives/1/dimensions/1: expected a number > 0, got -0.2",
       "primitives/1/material/colour/1: expected a number in [0, 1], got 1.5",
       "primitives/1/material/texture: expected an integer in [-1, 0], got 3",

@@ -60,7 +60,7 @@ TEST(Textures, InvalidParametersNameTheField) {
   ValueNoiseParams params;
   params.cell_px = 24;  // does not divide 128
   params.high = 300;
-  const Problems problems = params.validate();
+  const sim::Problems problems = params.validate();
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_EQ(problems[0], "cell_px: expected a divisor of width and height, got 24");
   EXPECT_EQ(problems[1], "high: expected an integer in [0, 255], got 300");
@@ -83,7 +83,7 @@ TEST(TextureSpec, MakesEachKindAndNamesProblems) {
   spec.kind = TextureKind::stripes;
   spec.stripes.period_px = 1;
   spec.checker.square_px = 0;  // not checked: another kind's parameters
-  EXPECT_EQ(spec.validate(), Problems{"stripes/period_px: expected an integer in [2, 8192], got 1"});
+  EXPECT_EQ(spec.validate(), sim::Problems{"stripes/period_px: expected an integer in [2, 8192], got 1"});
 
   spec.kind = TextureKind::file;
   spec.file = "/nonexistent/ground.png";

@@ -170,7 +170,7 @@ TEST(Quadrotor, ValidationNamesTheField) {
   QuadrotorParams p;
   p.airframe.mass_kg = -1.0;
   p.controller.rate.y.kp = -2.0;
-  const Problems problems = p.validate();
+  const sim::Problems problems = p.validate();
   EXPECT_THAT(problems, ::testing::Contains(::testing::HasSubstr("airframe/mass_kg: expected a number in")));
   EXPECT_THAT(problems, ::testing::Contains(::testing::HasSubstr("controller/rate/y/kp: expected a number in [0,")));
   EXPECT_TRUE(QuadrotorParams{}.validate().empty());

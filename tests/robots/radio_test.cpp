@@ -83,10 +83,14 @@ TEST(Radio, APacketOutOfRetriesEndsTheMessage) {
 }
 
 TEST(Radio, AirtimeRoundsUpToANanosecond) {
-  EXPECT_EQ(airtime_for(1, 3.0), 333'333'334);
-  EXPECT_EQ(airtime_for(3, 3.0), 1'000'000'000);
-  EXPECT_EQ(airtime_for(0, 1e6), 0);
-  EXPECT_EQ(airtime_for(1, 1.5e9), 1);
+  RadioParams r;
+  r.bitrate_bps = 3.0;
+  sim::RandomStream loss(1, "radio");
+  EXPECT_EQ(transmit(r, 1, loss).airtime, 333'333'334);
+  EXPECT_EQ(transmit(r, 3, loss).airtime, 1'000'000'000);
+  EXPECT_EQ(transmit(r, 0, loss).airtime, 0);
+  r.bitrate_bps = 1.5e9;
+  EXPECT_EQ(transmit(r, 1, loss).airtime, 1);
 }
 
 TEST(Radio, ValidationNamesTheField) {
@@ -94,7 +98,7 @@ TEST(Radio, ValidationNamesTheField) {
   r.loss_probability = 1.0;
   r.payload_bits_per_packet = 0;
   r.latency = -1;
-  const Problems p = r.validate();
+  const sim::Problems p = r.validate();
   EXPECT_THAT(p, ::testing::Contains(::testing::HasSubstr("loss_probability: expected a number in [0, 1), got 1")));
   EXPECT_THAT(p, ::testing::Contains(::testing::HasSubstr("payload_bits_per_packet: expected an integer in [1, ")));
   EXPECT_THAT(p, ::testing::Contains(::testing::HasSubstr("latency: expected a time >= 0")));

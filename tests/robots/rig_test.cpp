@@ -78,7 +78,7 @@ TEST(WaypointPath, ValidationNamesTheWaypoint) {
   WaypointPath path = square_turn();
   path.waypoints[2].time = path.waypoints[1].time;
   path.waypoints[3].yaw_rad = std::nan("");
-  const Problems problems = path.validate();
+  const sim::Problems problems = path.validate();
   EXPECT_THAT(problems, ::testing::Contains(::testing::HasSubstr("waypoints/2/time: expected a time after the previous")));
   EXPECT_THAT(problems, ::testing::Contains(::testing::HasSubstr("waypoints/3/yaw_rad: expected a finite number")));
   EXPECT_THAT(WaypointPath{}.validate(), ::testing::Contains(::testing::HasSubstr("waypoints: expected at least 1")));
