@@ -1,15 +1,9 @@
 #pragma once
-// The `mite` command line. Exit codes: 0 ok, 1 anything else, 2 bad input, 3 simulation failure,
-// 4 results differ from the expected ones (--expect-hash, --expect-results), 130 interrupted.
-namespace mite::scenarios {
+// The `mite` command line: every command module's subcommands on one app, and one mapping of
+// errors to exit codes (cli/exit_codes.hpp).
+#include "scenarios/cli/exit_codes.hpp"
 
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitError = 1;
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitSimulationFailure = 3;
-// The run or sweep finished and wrote everything, but its results are not the ones expected.
-inline constexpr int kExitResultsDiffer = 4;
-inline constexpr int kExitInterrupted = 130;
+namespace mite::scenarios {
 
 int run_cli(int argc, char** argv);
 

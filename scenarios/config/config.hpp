@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <memory>
+#include <any>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -52,14 +53,17 @@ struct ClassifyConfig {
   std::shared_ptr<classify::Classifier> classifier;
 };
 
-// An offloadable task. `workload` is generic periodic work (MACs, bits) that exercises the
-// placement machinery; `visual_odometry` runs on every camera frame and reuses the same
-// machinery with the counts of the work it really did.
+// An offloadable task. Its kind (tasks/KIND.cpp) reads its own keys and runs it: `workload` is
+// generic periodic work (MACs, bits) that exercises the placement machinery; `visual_odometry`
+// and `classify` run on camera frames and reuse the same machinery with the counts of the work
+// they really did.
 struct TaskConfig {
   std::string name;
   std::string kind = "workload";
   std::optional<VisualOdometryConfig> visual_odometry;
   std::optional<ClassifyConfig> classify;
+  // A kind's own settings when it has no field above (tasks/KIND.cpp reads and uses them).
+  std::any settings;
   sim::Time period = sim::kSecond;
   sim::Time phase = 0;  // first invocation
   energy::TaskWork work;

@@ -8,6 +8,7 @@
 #include "scenarios/run/output_files.hpp"
 #include "scenarios/config/read_cards.hpp"
 #include "scenarios/config/read_energy.hpp"
+#include "scenarios/config/read_tasks.hpp"
 #include "scenarios/config/read_render.hpp"
 #include "scenarios/config/read_robots.hpp"
 #include "sim/bounded_file.hpp"

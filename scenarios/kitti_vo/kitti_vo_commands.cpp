@@ -11,7 +11,7 @@
 #include "autonomy/navigate/keypoint_detector.hpp"
 #include "energy/usage.hpp"
 #include "mite/build_info.hpp"
-#include "scenarios/cli/cli.hpp"
+#include "scenarios/cli/exit_codes.hpp"
 #include "scenarios/kitti_vo/kitti_vo_run.hpp"
 #include "scenarios/run/output_files.hpp"
 #include "scenarios/tasks/vo_metrics.hpp"

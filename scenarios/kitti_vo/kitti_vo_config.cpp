@@ -5,6 +5,7 @@
 #include "scenarios/learn/json_document.hpp"
 #include "scenarios/config/load.hpp"
 #include "scenarios/config/read_energy.hpp"
+#include "scenarios/config/read_tasks.hpp"
 #include "scenarios/config/read_render.hpp"
 #include "sim/sha256.hpp"
 

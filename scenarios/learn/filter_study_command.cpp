@@ -10,7 +10,7 @@
 
 #include "autonomy/locomote/filter_study.hpp"
 #include "mite/build_info.hpp"
-#include "scenarios/cli/cli.hpp"
+#include "scenarios/cli/exit_codes.hpp"
 #include "scenarios/learn/filter_study_plot.hpp"
 #include "scenarios/learn/json_document.hpp"
 #include "scenarios/learn/quadrotor_transitions.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "scenarios/cli/cli.hpp"
+#include "scenarios/cli/exit_codes.hpp"
 #include "scenarios/learn/filter_study_command.hpp"
 #include "scenarios/learn/learn_report.hpp"
 #include "scenarios/learn/learn_run.hpp"

@@ -2,147 +2,27 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "energy/series_csv.hpp"
 #include "energy/units.hpp"
-#include "mite/build_info.hpp"
+#include "render/renderer.hpp"
+#include "robots/camera_mount.hpp"
 #include "scenarios/config/load.hpp"
-#include "scenarios/tasks/numeric_guards.hpp"
+#include "scenarios/report/report_json.hpp"
+#include "scenarios/run/frame_outputs.hpp"
 #include "scenarios/run/output_dir.hpp"
 #include "scenarios/run/output_files.hpp"
-#include "autonomy/classify/datasets.hpp"
-#include "autonomy/classify/frame_classifier.hpp"
-#include "autonomy/classify/train_job.hpp"
-#include "autonomy/navigate/inertial_odometry.hpp"
-#include "autonomy/navigate/trajectory_metrics.hpp"
-#include "render/camera.hpp"
-#include "render/context.hpp"
-#include "render/coverage_bound.hpp"
-#include "render/label_stats.hpp"
-#include "render/renderer.hpp"
-#include "render/image.hpp"
-#include "robots/camera_mount.hpp"
-#include "robots/imu.hpp"
-#include "scenarios/run/kitti_export.hpp"
-#include "scenarios/tasks/vo_metrics.hpp"
-#include "scenarios/tasks/placement_task.hpp"
-#include "scenarios/run/robot_model.hpp"
-#include "scenarios/run/scene_builder.hpp"
-#include "scenarios/run/stage_profile.hpp"
-#include "sim/event_queue.hpp"
-#include "sim/trace.hpp"
-#include "sim/world.hpp"
+#include "scenarios/run/priorities.hpp"
+#include "scenarios/run/run_state.hpp"
 
 namespace mite::scenarios {
 namespace {
 
-// Priorities of events that share a time: physics first, then what reads its result.
-constexpr int kPriorityPhysics = 0;
-constexpr int kPriorityCamera = 3;
-constexpr int kPrioritySnapshot = 4;
-constexpr int kPriorityTask = 5;
-constexpr int kPriorityStateSample = 10;
-constexpr int kPriorityEnergySample = 11;
-
-using nlohmann::json;
-
 double joules(energy::Femtojoules fj) { return energy::joules_from_femtojoules(fj); }
-
-json pose_json(const sim::BodyState& s) {
-  const auto& p = s.pose.position;
-  const auto& q = s.pose.orientation;
-  return {{"position_m", {p.x(), p.y(), p.z()}},
-          {"orientation_wxyz", {q.w(), q.x(), q.y(), q.z()}},
-          {"linear_velocity_m_s", {s.linear_velocity.x(), s.linear_velocity.y(), s.linear_velocity.z()}}};
-}
-
-// A visual-odometry task's run state: the estimator, and both trajectories frame by frame.
-struct VoRun {
-  const TaskConfig* config = nullptr;
-  std::size_t task = 0;  // index of its PlacementTask in RobotRun::tasks
-  navigate::VoState state;
-  // Camera-to-world in the first frame's optical frame, one per frame. `estimate` is the pose the
-  // robot had received for each frame: the frame's own once its result is delivered, else the
-  // last delivered one before it (the start pose before any); see set_delivered_pose.
-  navigate::Trajectory estimate, truth;
-  std::vector<bool> pose_delivered;
-  std::int64_t poses_lost = 0;
-  std::vector<sim::Time> times;
-  Eigen::Isometry3d first_world_from_optical = Eigen::Isometry3d::Identity();
-  std::int64_t pose_updates = 0, tracked = 0, detected = 0, redetections = 0;
-  navigate::VoStepWork work;  // summed over the frames, for the report's per-frame counts
-  // Scale source "imu": dead reckoning from the robot's IMU, started at the first frame.
-  std::optional<navigate::InertialState> inertial;
-  Eigen::Vector3d inertial_camera_position = Eigen::Vector3d::Zero();  // at the previous frame
-  std::uint64_t inertial_samples_charged = 0;
-};
-
-// A classify task's run state: the network, and what it answered against the label pass.
-struct ClassifyRun {
-  const TaskConfig* config = nullptr;
-  std::size_t task = 0;  // index of its PlacementTask in RobotRun::tasks
-  std::shared_ptr<classify::Classifier> classifier;  // shared with every task naming the same weights
-  std::vector<std::vector<std::int64_t>> confusion;  // [true label][predicted label]
-  // Frames with a card big enough (each one an inference), and what became of their answers:
-  // scored when delivered, counted as lost when a transfer ran out of retries.
-  std::int64_t frames_with_card = 0, classified = 0, correct = 0, lost = 0;
-  energy::ComputeWork work;  // summed over the inferences, as counted for the ledger
-};
-
-// One robot's run state: its model in the world, devices, energy account and tasks.
-struct RobotRun {
-  const RobotConfig* config = nullptr;
-  std::unique_ptr<RobotModel> model;
-  sim::BodyIndex body = 0;
-  std::unique_ptr<energy::EnergyAccount> account;
-  std::optional<robots::Imu> imu;
-  std::unique_ptr<sim::RandomStream> radio_loss;
-  std::map<std::string, energy::Femtojoules> work_charged;  // per actuator, to charge only what is new
-  std::optional<render::CameraState> camera;
-  render::Image frame;  // the latest exposure, noisy, as the robot's software sees it
-  std::int64_t exposures = 0;
-  std::int64_t pixels_read = 0;
-  std::uint64_t last_frame_hash = 0;
-  std::vector<VoRun> visual_odometry;
-  std::vector<ClassifyRun> classifiers;
-  render::LabelImage labels;  // the label pass of the latest exposure, when a classifier needs it
-  std::vector<PlacementTask> tasks;
-  std::vector<sim::ProcessId> task_processes;
-  sim::EventId depletion_event;
-  // energy_NAME.csv, written while the run lasts so that memory stays flat in simulated time.
-  std::optional<sim::OutputFile> energy_csv;
-  bool alive = true;
-  robots::SharedChannel* channel = nullptr;  // the base station's shared channel, if the scenario has one
-
-  RobotResources resources(const energy::BaseStation& base) {
-    return RobotResources{account.get(), &config->prices, &config->processor, &config->link, &base, &config->radio,
-                          radio_loss.get(), channel};
-  }
-};
-
-// The dynamic data of one run (MuJoCo's "data"), built from the immutable config.
-struct RunState {
-  const ScenarioConfig* config = nullptr;
-  sim::Scheduler scheduler;
-  sim::Trace trace;
-  std::unique_ptr<sim::World> world;
-  std::vector<RobotRun> robots;
-  std::optional<StaticScene> static_scene;  // built when any robot has a camera
-  render::Scene scene;                      // reused by every exposure
-  std::vector<sim::BodyIndex> robot_bodies;
-  std::string frames_dir;                   // frames/ in the run's staging folder
-  std::optional<KittiExport> kitti;         // /outputs/kitti
-  std::optional<robots::SharedChannel> channel;  // /base_station/channel/shared
-  StageProfile* profile = nullptr;               // --profile: wall time by stage, else null
-};
 
 // The scene as `viewer`'s camera sees it now.
 void compose(RunState& run, const RobotRun& viewer) {
@@ -167,18 +47,6 @@ void sample_state(RunState& run) {
   run.world->hash_state(run.trace.state());
 }
 
-// The battery's depletion is an event at the exact nanosecond the current draws empty it;
-// every charge or draw change moves that instant, so it is predicted again after each.
-void reschedule_depletion(RunState& run, RobotRun& robot) {
-  run.scheduler.cancel(robot.depletion_event);
-  robot.depletion_event = {};
-  if (!robot.alive) return;
-  const auto at = robot.account->depletion_time();
-  if (!at) return;
-  const sim::Time when = std::max(*at, run.scheduler.now());
-  robot.depletion_event = run.scheduler.schedule_at(when, [&robot, when] { robot.account->advance(when); }, kPriorityPhysics);
-}
-
 void on_depleted(RunState& run, RobotRun& robot, sim::Time at) {
   robot.alive = false;
   robot.model->disable();
@@ -187,44 +55,25 @@ void on_depleted(RunState& run, RobotRun& robot, sim::Time at) {
   for (auto& task : robot.tasks) task.cancel_pending(run.scheduler);
 }
 
+// Every task gets its kind's run state and its view of the run; periodic ones get a process,
+// frame ones run from expose_camera.
 void start_tasks(RunState& run, RobotRun& robot) {
   const auto& configs = robot.config->tasks;
   robot.tasks.reserve(configs.size());
   for (const auto& t : configs) robot.tasks.emplace_back(t.name, t.policy, t.adaptive);
+  robot.task_slots.reserve(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) {
-    const TaskConfig* task_config = &configs[i];
-    PlacementTask* task = &robot.tasks[i];
-    if (task_config->visual_odometry) {  // runs on every camera frame, not on a period
-      VoRun vo;
-      vo.config = task_config;
-      vo.task = i;
-      vo.state = navigate::initial_vo_state(task_config->visual_odometry->params);
-      robot.visual_odometry.push_back(std::move(vo));
-      continue;
-    }
-    if (task_config->classify) {  // runs on camera frames that show a card
-      ClassifyRun c;
-      c.config = task_config;
-      c.task = i;
-      c.classifier = task_config->classify->classifier;
-      if (!c.classifier) throw std::logic_error("run_scenario: a classify task's weights were not loaded with the scenario");
-      const auto classes = static_cast<std::size_t>(c.classifier->spec.classes);
-      c.confusion.assign(classes, std::vector<std::int64_t>(classes, 0));
-      robot.classifiers.push_back(std::move(c));
-      continue;
-    }
-    const std::string source = robot.config->name + "/" + task_config->name;
-    robot.task_processes.push_back(run.scheduler.every(task_config->period, task_config->phase, [&run, &robot, task_config, task, source] {
+    const TaskKind& kind = task_kind(configs[i].kind);
+    robot.task_slots.push_back(TaskSlot{&kind, kind.make(configs[i]), std::make_unique<TaskHost>(run, robot, i)});
+  }
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    TaskSlot* slot = &robot.task_slots[i];
+    if (slot->kind->trigger != TaskTrigger::period) continue;
+    robot.task_processes.push_back(run.scheduler.every(configs[i].period, configs[i].phase, [&run, &robot, slot] {
       if (!robot.alive) return;
-      const sim::Time started = run.scheduler.now();
-      const auto placement = task->invoke(
-          run.scheduler, task_config->work, robot.resources(run.config->base_station),
-          [&run, &robot] { reschedule_depletion(run, robot); },
-          [&run, source, started](energy::Placement where, sim::Time latency, bool delivered) {
-            run.trace.record(run.scheduler.now(), source, delivered ? "result" : "lost",
-                             {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), sim::to_seconds(started)});
-          });
-      run.trace.record(started, source, "invoke", {placement == energy::Placement::offload ? 1.0 : 0.0});
+      std::optional<StageTimer> timer;
+      if (slot->kind->stage) timer.emplace(run.profile, *slot->kind->stage);
+      slot->task->run(*slot->host);
     }, kPriorityTask));
   }
 }
@@ -253,195 +102,56 @@ void observe_imu(RunState& run, RobotRun& robot) {
   const auto& f = sample->specific_force_m_s2;
   const auto& w = sample->angular_rate_rad_s;
   run.trace.record(sample->time, robot.config->name, "imu", {f.x(), f.y(), f.z(), w.x(), w.y(), w.z()});
-  for (auto& vo : robot.visual_odometry)
-    if (vo.inertial) navigate::propagate(*vo.inertial, navigate::InertialSample{sample->time, f, w}, run.config->physics.gravity);
+  for (auto& slot : robot.task_slots) slot.task->on_imu(*sample, run.config->physics.gravity);
 }
 
-void reschedule_depletion(RunState& run, RobotRun& robot);
-
-// Frame `frame`'s pose has arrived: it is the estimate for that frame and for the frames after
-// it up to the next one whose pose had already arrived (results can overtake each other when
-// one needed retransmissions).
-void set_delivered_pose(VoRun& vo, std::size_t frame, const navigate::Pose& pose) {
-  vo.pose_delivered[frame] = true;
-  vo.estimate[frame] = pose;
-  for (std::size_t k = frame + 1; k < vo.estimate.size() && !vo.pose_delivered[k]; ++k) vo.estimate[k] = pose;
-}
-
-void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const Eigen::Isometry3d& world_from_camera) {
-  const Eigen::Isometry3d world_from_optical = world_from_camera * Eigen::Isometry3d(render::body_from_optical());
-  if (vo.truth.empty()) vo.first_world_from_optical = world_from_optical;
-  const navigate::Pose truth = vo.first_world_from_optical.inverse() * world_from_optical;
-  // Scale from the distance the camera really moved (the classic KITTI monocular set-up), or
-  // from the distance the robot's IMU says it moved, dead-reckoned from its state at the first frame.
-  double scale = vo.truth.empty() ? 0.0 : (truth.translation() - vo.truth.back().translation()).norm();
-  std::uint64_t inertial_samples = 0;
-  if (vo.config->visual_odometry->scale_source == ScaleSource::imu) {
-    if (!vo.inertial) {
-      const sim::BodyState body = run.world->body_state(robot.body);
-      vo.inertial = navigate::InertialState{run.scheduler.now(), body.pose.orientation, body.linear_velocity, body.pose.position, 0};
-    }
-    const Eigen::Vector3d camera =
-        robots::world_from_camera(sim::Pose{vo.inertial->position_m, vo.inertial->world_from_body}, robot.config->camera->mount)
-            .translation();
-    scale = vo.truth.empty() ? 0.0 : (camera - vo.inertial_camera_position).norm();
-    vo.inertial_camera_position = camera;
-    inertial_samples = vo.inertial->samples - vo.inertial_samples_charged;
-    vo.inertial_samples_charged = vo.inertial->samples;
+// Runs the robot's frame tasks with or without the label pass, in their configured order.
+void run_frame_tasks(RunState& run, RobotRun& robot, bool with_labels) {
+  for (auto& slot : robot.task_slots) {
+    if (slot.kind->trigger != TaskTrigger::camera_frame || slot.kind->needs_labels != with_labels) continue;
+    std::optional<StageTimer> timer;
+    if (slot.kind->stage) timer.emplace(run.profile, *slot.kind->stage);
+    slot.task->run(*slot.host);
   }
-  const cv::Mat image(robot.frame.height, robot.frame.width, CV_8UC1, robot.frame.pixels.data());
-  const navigate::VoStepResult step = navigate::vo_step(vo.state, image.clone(), scale, vo.config->visual_odometry->params);
-  check_vo_pose(step.pose, robot.config->name, vo.config->name, run.scheduler.now());
-  const std::size_t frame = vo.estimate.size();
-  vo.estimate.push_back(frame == 0 ? navigate::Pose::Identity() : vo.estimate.back());  // until its result arrives
-  vo.pose_delivered.push_back(false);
-  vo.truth.push_back(truth);
-  vo.times.push_back(run.scheduler.now());
-  vo.pose_updates += step.pose_updated;
-  vo.tracked += static_cast<std::int64_t>(step.tracked);
-  vo.detected += static_cast<std::int64_t>(step.detected);
-  vo.redetections += step.redetected;
-  vo.work += step.work;
-
-  energy::TaskWork work;
-  work.compute = vo_compute_work(step.work);
-  work.compute.macs_fp32 += static_cast<std::int64_t>(inertial_samples * navigate::kInertialMacsPerSample);
-  work.input_bits = static_cast<std::int64_t>(robot.frame.pixels.size()) * 8;  // the frame goes up
-  work.output_bits = 12 * 32;                                                    // a 3x4 float pose comes back
-  const std::string source = robot.config->name + "/" + vo.config->name;
-  const navigate::Pose pose = step.pose;
-  VoRun* task = &vo;
-  robot.tasks[vo.task].invoke(
-      run.scheduler, work, robot.resources(run.config->base_station), [&run, &robot] { reschedule_depletion(run, robot); },
-      [&run, source, pose, task, frame](energy::Placement where, sim::Time latency, bool delivered) {
-        const Eigen::Vector3d p = pose.translation();
-        run.trace.record(run.scheduler.now(), source, delivered ? "pose" : "lost",
-                         {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), p.x(), p.y(), p.z()});
-        if (delivered) set_delivered_pose(*task, frame, pose);
-        else ++task->poses_lost;
-      });
 }
 
-energy::ComputeWork classifier_work(const classify::FrameClassification& c) {
-  energy::ComputeWork w;
-  const auto precision = [&](const char* name) {
-    const auto it = c.network->macs_by_precision.find(name);
-    return it == c.network->macs_by_precision.end() ? std::int64_t{0} : it->second;
-  };
-  w.macs_fp32 = precision("f32");
-  w.macs_int8 = precision("int8");
-  w.elementwise_ops = c.network->elementwise_total + c.resample_adds;
-  return w;
-}
-
-// A classification in the robot's hands, scored against the label pass.
-void score_answer(ClassifyRun& task, std::int64_t label, int truth) {
-  ++task.classified;
-  const auto classes = static_cast<std::int64_t>(task.confusion.size());
-  if (truth >= 0 && truth < classes && label >= 0 && label < classes)
-    ++task.confusion[static_cast<std::size_t>(truth)][static_cast<std::size_t>(label)];
-  task.correct += label == truth;
-}
-
-// When a card fills enough of the view, classify the crop around it; the label pass says which
-// card it is, so the answer is scored against the truth when it is delivered.
-void run_classify_step(RunState& run, RobotRun& robot, ClassifyRun& task) {
-  const auto seen = render::object_coverage(robot.labels);
-  const render::ObjectCoverage* card = nullptr;
-  for (const auto& o : seen)
-    if (o.class_id > 0) {
-      card = &o;
-      break;
-    }
-  if (!card || static_cast<std::int64_t>(card->pixels) < task.config->classify->min_pixels) return;
-  int x0 = robot.labels.width, y0 = robot.labels.height, x1 = -1, y1 = -1;
-  for (int y = 0; y < robot.labels.height; ++y)
-    for (int x = 0; x < robot.labels.width; ++x)
-      if (robot.labels.object_id[static_cast<std::size_t>(y) * robot.labels.width + x] == card->object_id) {
-        x0 = std::min(x0, x);
-        y0 = std::min(y0, y);
-        x1 = std::max(x1, x);
-        y1 = std::max(y1, y);
-      }
-  const classify::FrameView view{robot.frame.pixels, robot.frame.width, robot.frame.height, robot.frame.channels};
-  const classify::FrameCrop crop{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
-  const classify::FrameClassification answer = classify::classify_frame(*task.classifier, view, crop);
-  check_classifier_output(answer, robot.config->name, task.config->name, run.scheduler.now());
-  const int truth = static_cast<int>(card->class_id) - 1;
-  ++task.frames_with_card;
-
-  energy::TaskWork work;
-  work.compute = classifier_work(answer);
-  task.work += work.compute;
-  work.input_bits = static_cast<std::int64_t>(crop.width) * crop.height * 8;  // the crop goes up
-  work.output_bits = 8;                                                        // a label comes back
-  const std::string source = robot.config->name + "/" + task.config->name;
-  const std::int64_t label = answer.label;
-  ClassifyRun* scored = &task;
-  robot.tasks[task.task].invoke(
-      run.scheduler, work, robot.resources(run.config->base_station), [&run, &robot] { reschedule_depletion(run, robot); },
-      [&run, source, label, truth, scored](energy::Placement where, sim::Time latency, bool delivered) {
-        run.trace.record(run.scheduler.now(), source, delivered ? "class" : "lost",
-                         {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), static_cast<double>(label),
-                          static_cast<double>(truth)});
-        if (delivered) score_answer(*scored, label, truth);
-        else ++scored->lost;
-      });
-}
-
-// Whether any card (a primitive with a class) can cover the fewest pixels a classifier needs:
-// when none can, the label pass and the classifiers would find nothing, so both are skipped.
-// An upper bound, never an estimate, so the run is the same as if the pass had been made.
-bool some_card_can_trigger(const render::Scene& scene, const render::CameraParams& camera, const Eigen::Isometry3d& pose,
-                           const std::vector<ClassifyRun>& classifiers) {
-  std::int64_t fewest = std::numeric_limits<std::int64_t>::max();
-  for (const auto& task : classifiers) fewest = std::min(fewest, task.config->classify->min_pixels);
-  for (const auto& p : scene.primitives)
-    if (p.class_id > 0 && static_cast<std::int64_t>(render::max_pixels_covered(p, camera, pose)) >= fewest) return true;
-  return false;
-}
-
-// One exposure: render what the camera sees now, add its noise, pay for the pixels read.
+// One exposure: render what the camera sees now, add its noise, pay for the pixels read, then
+// the frame tasks: those without the label pass, then the pass when a task wants it, then those
+// that need it.
 void expose_camera(RunState& run, RobotRun& robot) {
   if (!robot.alive) return;
   compose(run, robot);
   const auto& setup = *robot.config->camera;
+  robot.frame_pose = camera_pose(run, robot);
   const render::Exposure e = [&] {
     const StageTimer timer(run.profile, Stage::camera);
-    return render::expose(run.scene, setup.config, *robot.camera, camera_pose(run, robot), robot.frame);
+    return render::expose(run.scene, setup.config, *robot.camera, robot.frame_pose, robot.frame);
   }();
   robot.pixels_read += static_cast<std::int64_t>(e.counts.pixels_read);
   robot.last_frame_hash = e.frame_hash;
   run.trace.record(run.scheduler.now(), robot.config->name, "frame",
                    {static_cast<double>(robot.exposures), robot.camera->noise.walk.sigma});
   run.trace.state().add_u64(e.frame_hash);
-  if (robot.exposures < run.config->outputs.frames && !run.frames_dir.empty()) {
-    char name[64];
-    std::snprintf(name, sizeof name, "%06lld.png", static_cast<long long>(robot.exposures));
-    render::write_png(std::filesystem::path(run.frames_dir) / robot.config->name / name, robot.frame);
-  }
-  if (run.kitti)
-    run.kitti->add_frame(static_cast<std::size_t>(&robot - run.robots.data()), run.scheduler.now(), robot.frame, camera_pose(run, robot));
+  write_frame_outputs(run, robot);
   ++robot.exposures;
   robot.account->charge(run.scheduler.now(), energy::pixel_read_usage("camera", static_cast<std::int64_t>(e.counts.pixels_read)),
                         robot.config->prices);
   reschedule_depletion(run, robot);
   if (!robot.alive) return;
-  const Eigen::Isometry3d pose = camera_pose(run, robot);
-  for (auto& vo : robot.visual_odometry) {
-    const StageTimer timer(run.profile, Stage::visual_odometry);
-    run_visual_odometry_step(run, robot, vo, pose);
-  }
-  if (robot.classifiers.empty()) return;
+  run_frame_tasks(run, robot, false);
+  bool wanted = false;
+  if (std::none_of(robot.task_slots.begin(), robot.task_slots.end(), [](const TaskSlot& s) { return s.kind->needs_labels; })) return;
   {
     const StageTimer timer(run.profile, Stage::label_pass);
-    if (!some_card_can_trigger(run.scene, setup.config.camera, pose, robot.classifiers)) return;
-    render::render_labels(run.scene, setup.config.camera, pose, /*with_depth=*/false, robot.labels);
+    for (const auto& slot : robot.task_slots)
+      if (slot.kind->needs_labels && slot.task->wants_labels(*slot.host)) {
+        wanted = true;
+        break;
+      }
+    if (!wanted) return;
+    render::render_labels(run.scene, setup.config.camera, robot.frame_pose, /*with_depth=*/false, robot.labels);
   }
-  for (auto& task : robot.classifiers) {
-    const StageTimer timer(run.profile, Stage::classifier);
-    run_classify_step(run, robot, task);
-  }
+  run_frame_tasks(run, robot, true);
 }
 
 void start_robot(RunState& run, RobotRun& robot, const RobotConfig& config) {
@@ -462,138 +172,6 @@ void start_robot(RunState& run, RobotRun& robot, const RobotConfig& config) {
     for (const auto& w : robot.model->actuator_work())
       robot.account->set_draw(0, energy::Category::actuation, w.component, config.prices.actuator_static_power_w);
   reschedule_depletion(run, robot);
-}
-
-json energy_json(const energy::EnergyAccount& account) {
-  const auto& ledger = account.ledger();
-  json by_category = json::object();
-  for (auto c : energy::kAllCategories) by_category[std::string(energy::category_name(c))] = joules(ledger.category_total(c));
-  json components = json::array();
-  for (const auto& e : ledger.entries())
-    components.push_back({{"category", energy::category_name(e.category)},
-                          {"component", e.component},
-                          {"count", e.count},
-                          {"unit", energy::unit_name(e.unit)},
-                          {"joules", joules(e.energy)},
-                          {"femtojoules", e.energy}});
-  return {{"total_j", joules(ledger.total())}, {"total_fj", ledger.total()}, {"by_category", by_category}, {"components", components}};
-}
-
-json battery_json(const energy::EnergyAccount& account) {
-  if (!account.has_battery()) return nullptr;
-  json depleted = nullptr;
-  if (account.depleted_at()) depleted = sim::to_seconds(*account.depleted_at());
-  return {{"capacity_j", joules(account.capacity())}, {"remaining_j", joules(account.remaining())}, {"depleted_at_s", depleted}};
-}
-
-json tasks_json(const RobotRun& robot) {
-  json tasks = json::array();
-  for (const auto& t : robot.tasks) {
-    const auto& tally = t.tally();
-    tasks.push_back({{"name", t.component()},
-                     {"placement", energy::policy_name(t.policy())},
-                     {"invocations", tally.invocations},
-                     {"offloaded", tally.offloaded},
-                     {"delivered", tally.delivered},
-                     {"lost", tally.lost},
-                     {"energy_j", {{"actual", joules(tally.paid)}, {"onboard", joules(tally.onboard)}, {"offload", joules(tally.offload)}}},
-                     {"actual_fj", tally.paid},
-                     {"base_station_energy_j", joules(tally.base_station)},
-                     {"latency_s", {{"mean", energy::mean_latency_s(tally)}, {"max", sim::to_seconds(tally.latency_max)}}},
-                     {"queue_wait_s", {{"mean", energy::mean_queue_wait_s(tally)}, {"max", sim::to_seconds(tally.queue_wait_max)}}}});
-  }
-  return tasks;
-}
-
-// The shared channel over the run, or null for private links.
-json channel_json(const std::optional<robots::SharedChannel>& channel, sim::Time end) {
-  if (!channel) return nullptr;
-  return {{"shared", true},
-          {"transfers", channel->transfers()},
-          {"busy_s", sim::to_seconds(channel->busy_until(end))},
-          {"utilisation", channel->utilisation(end)},
-          {"queue_wait_s", {{"mean", channel->mean_wait_s()}, {"max", sim::to_seconds(channel->wait_max())}}}};
-}
-
-std::string trajectory_csv(const VoRun& vo) {
-  std::vector<double> times;
-  for (const sim::Time t : vo.times) times.push_back(sim::to_seconds(t));
-  return vo_trajectory_csv(times, vo.truth, vo.estimate, &vo.first_world_from_optical);
-}
-
-// Accuracy of each visual-odometry task against the camera's true motion. The KITTI relative
-// error uses sub-sequence lengths of 10 %, 20 %, ..., 80 % of the path (KITTI's 100-800 m are
-// longer than a microrobot's runs).
-json navigation_json(const RobotRun& robot) {
-  json out = json::array();
-  for (const VoRun& vo : robot.visual_odometry) {
-    const auto frames = static_cast<std::int64_t>(vo.truth.size());
-    const double length = path_length(vo.truth);
-    json row = {{"task", vo.config->name},
-                {"detector", navigate::to_string(vo.config->visual_odometry->params.detector.kind)},
-                {"scale_source", vo.config->visual_odometry->scale_source == ScaleSource::imu ? "imu" : "truth"},
-                {"frames", frames},
-                {"poses_delivered", std::count(vo.pose_delivered.begin(), vo.pose_delivered.end(), true)},
-                {"poses_lost", vo.poses_lost},
-                {"pose_updates", vo.pose_updates},
-                {"redetections", vo.redetections},
-                {"mean_tracked", frames ? static_cast<double>(vo.tracked) / static_cast<double>(frames) : 0.0},
-                {"path_length_m", length},
-                {"trajectory_csv", "trajectory_" + robot.config->name + "_" + vo.config->name + ".csv"}};
-    if (frames > 0) row["work_per_frame"] = vo_work_per_frame_json(vo.work, frames);
-    add_vo_accuracy_json(row, vo.estimate, vo.truth);
-    out.push_back(row);
-  }
-  return out;
-}
-
-json classification_json(const RobotRun& robot) {
-  json out = json::array();
-  for (const ClassifyRun& c : robot.classifiers) {
-    const double accuracy = c.classified ? static_cast<double>(c.correct) / static_cast<double>(c.classified) : 0.0;
-    const auto per_inference = [&c](std::int64_t v) {
-      return c.frames_with_card ? static_cast<double>(v) / static_cast<double>(c.frames_with_card) : 0.0;
-    };
-    // The confusion matrix's rows and columns by name, from the dataset the weights were trained on.
-    const nlohmann::json& metadata = c.classifier->metadata;
-    const std::string dataset = metadata.contains("mite.dataset") && metadata["mite.dataset"].is_string()
-                                    ? metadata["mite.dataset"].get<std::string>() : "";
-    out.push_back({{"task", c.config->name},
-                   {"weights", c.config->classify->weights_path},
-                   {"classes", classify::dataset_class_names(dataset)},
-                   {"frames_with_card", c.frames_with_card},
-                   {"frames_classified", c.classified},
-                   {"frames_lost", c.lost},
-                   {"correct", c.correct},
-                   {"accuracy", accuracy},
-                   {"confusion", c.confusion},
-                   {"macs_per_inference", per_inference(c.work.total_macs())},
-                   {"elementwise_ops_per_inference", per_inference(c.work.elementwise_ops)}});
-  }
-  return out;
-}
-
-json camera_json(const RobotRun& robot) {
-  if (!robot.config->camera) return nullptr;
-  const auto& in = robot.config->camera->config.camera.intrinsics;
-  return {{"width", in.width}, {"height", in.height}, {"frames", robot.exposures}, {"pixels_read", robot.pixels_read},
-          {"last_frame_hash", sim::hex64(robot.last_frame_hash)}};
-}
-
-// The JSON pointer of the first number in `value` that is NaN or infinite, if any: a run whose
-// results are not finite failed, and must not leave a report that looks like a result.
-std::optional<std::string> first_non_finite(const json& value, const std::string& path) {
-  if (value.is_number_float()) {
-    const double v = value.get<double>();
-    if (!std::isfinite(v)) return path.empty() ? std::string("/") : path;
-  } else if (value.is_object()) {
-    for (const auto& [key, child] : value.items())
-      if (auto p = first_non_finite(child, path + "/" + key)) return p;
-  } else if (value.is_array()) {
-    for (std::size_t i = 0; i < value.size(); ++i)
-      if (auto p = first_non_finite(value[i], path + "/" + std::to_string(i))) return p;
-  }
-  return std::nullopt;
 }
 
 // `mite render`: physics (and everything else) runs up to the requested time, then one frame
@@ -639,6 +217,27 @@ RunResult take_snapshot(RunState& run, const SnapshotRequest& request) {
   if (!failure.empty()) throw SimulationFailure(failure);
   return result;
 }
+
+// What a task's report may write: files into the run's staging folder, KITTI estimates.
+class RunOutputs final : public TaskOutputs {
+ public:
+  RunOutputs(RunState& run, StagedOutputDir& out, std::size_t robot) : run_(run), out_(out), robot_(robot) {}
+  const std::string& robot_name() const override { return run_.robots[robot_].config->name; }
+  void write_file(const std::string& name, const std::string& contents) override {
+    write_file_atomic(out_.staged(name), contents);
+  }
+  std::optional<std::pair<std::string, std::string>> kitti_estimate(const std::string& task,
+                                                                    const navigate::Trajectory& estimate) override {
+    if (!run_.kitti) return std::nullopt;
+    return std::pair{run_.kitti->add_estimate(robot_, task, estimate),
+                     (std::filesystem::path("kitti") / robot_name() / "poses" / "00.txt").string()};
+  }
+
+ private:
+  RunState& run_;
+  StagedOutputDir& out_;
+  std::size_t robot_;
+};
 
 }  // namespace
 
@@ -759,64 +358,16 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   }
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  json robots = json::array();
-  double base_station_j = 0.0;
-  energy::Femtojoules base_station_fj = 0;
+  nlohmann::json robots = nlohmann::json::array();
   for (std::size_t i = 0; i < run.robots.size(); ++i) {
-    const RobotRun& robot = run.robots[i];
-    for (const auto& t : robot.tasks) base_station_fj = energy::checked_add(base_station_fj, t.tally().base_station);
-    json navigation = navigation_json(robot);
-    // /outputs/kitti: each VO task's estimate beside the true poses, for the KITTI devkit and evo.
-    for (std::size_t v = 0; run.kitti && v < robot.visual_odometry.size(); ++v) {
-      const VoRun& vo = robot.visual_odometry[v];
-      navigation[v]["kitti_estimate"] = run.kitti->add_estimate(i, vo.config->name, vo.estimate);
-      navigation[v]["kitti_ground_truth"] = (fs::path("kitti") / robot.config->name / "poses" / "00.txt").string();
-    }
-    robots.push_back({{"id", i},
-                      {"name", robot.config->name},
-                      {"kind", robot.config->kind},
-                      {"final", pose_json(run.world->body_state(robot.body))},
-                      {"energy", energy_json(*robot.account)},
-                      {"battery", battery_json(*robot.account)},
-                      {"tasks", tasks_json(robot)},
-                      {"camera", camera_json(robot)},
-                      {"navigation", navigation},
-                      {"classification", classification_json(robot)},
-                      {"energy_csv", "energy_" + robot.config->name + ".csv"}});
+    RunOutputs outputs(run, out, i);
+    robots.push_back(robot_json(run, i, outputs));
   }
-  base_station_j = joules(base_station_fj);
-  json renderer = nullptr;
-  if (run.static_scene) {
-    const auto& driver = render::driver_info();
-    renderer = {{"vendor", driver.vendor}, {"renderer", driver.renderer}, {"version", driver.version}, {"environment", driver.environment}};
-  }
-  const double sim_s = sim::to_seconds(end);
-  // Every file the scenario named and the loader read: its key, resolved path and sha256.
-  json inputs = json::array();
-  for (const InputFileRecord& f : config.input_files) inputs.push_back({{"key", f.key}, {"path", f.path}, {"sha256", f.sha256}});
-  result.report = {
-      {"schema", "mite.report/1"},
-      {"mite_version", build_info::version},
-      {"build", {{"type", build_info::build_type}, {"compiler", build_info::compiler}}},
-      {"scenario", {{"name", config.name}, {"sha256", config.sha256}, {"source", config.source}, {"inputs", inputs}}},
-      {"seed", config.seed},
-      {"sim_time_s", sim_s},
-      {"wall_time_s", wall_s},
-      {"realtime_factor", wall_s > 0 ? sim_s / wall_s : 0.0},
-      {"events", run.scheduler.executed()},
-      {"trace_records", run.trace.records()},
-      {"trace_hash", sim::hex64(run.trace.hash())},
-      {"robots", robots},
-      {"base_station", {{"energy_j", base_station_j}, {"channel", channel_json(run.channel, end)}}},
-      {"renderer", renderer},
-  };
+  result.report = run_report(run, std::move(robots), end, wall_s);
   if (run.profile) result.report["profile"] = profile_json(profile, wall_s);
   if (auto where = first_non_finite(result.report, ""))
     throw SimulationFailure("a result is not a finite number (report.json " + *where +
                             "): a diverged estimate or network output; no report written");
-  for (const RobotRun& robot : run.robots)
-    for (const VoRun& vo : robot.visual_odometry)
-      write_file_atomic(out.staged("trajectory_" + robot.config->name + "_" + vo.config->name + ".csv"), trajectory_csv(vo));
   for (RobotRun& robot : run.robots) robot.energy_csv->flush();
   run.trace.close();
   if (run.kitti) run.kitti->finish();

@@ -1,12 +1,8 @@
 #include "scenarios/sweep/commands.hpp"
 
-#include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <thread>
 
-#include "scenarios/report/report_html.hpp"
-#include "scenarios/report/training_view.hpp"
 #include "scenarios/sweep/sweep_runner.hpp"
 #include "scenarios/sweep/sweep_spec.hpp"
 
@@ -45,26 +41,11 @@ std::vector<RegisteredCommand> add_sweep_commands(CLI::App& app, std::vector<Swe
                     "result line equals it (docs/DETERMINISM.md)")
       ->type_name("FILE");
 
-  auto report_dir = std::make_shared<std::string>();
-  auto* report = app.add_subcommand("report", "Rebuild a run's report.html from its report.json, CSVs and frames "
-                                              "(or a training's training.png from its training.csv)");
-  report->add_option("DIR", *report_dir, "Output folder of `mite run` (holds report.json) or of `mite train`")->required();
-
   return {
       {sweep,
        [sweep_args, sweepable] {
          const SweepSpec spec = read_sweep_file(sweep_args->path, sweepable);
          return run_sweep(spec, SweepOptions{sweep_args->out_dir, sweep_args->jobs, sweep_args->resume, sweep_args->quiet, sweep_args->expect_results});
-       }},
-      {report,
-       [report_dir] {
-         if (std::filesystem::exists(std::filesystem::path(*report_dir) / "training.csv")) {  // a `mite train` folder
-           std::printf("wrote %s\n", write_training_plot(*report_dir).c_str());
-           return 0;
-         }
-         write_report_html(*report_dir);
-         std::printf("wrote %s/report.html\n", report_dir->c_str());
-         return 0;
        }},
   };
 }

@@ -1,12 +1,10 @@
 #pragma once
-// The `mite sweep` and `mite report` subcommands (registered by cli.cpp), and the report page
-// `mite run` writes beside report.json.
+// The `mite sweep` subcommand (registered by cli/cli.cpp).
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "scenarios/cli/command.hpp"
-#include "scenarios/report/report_html.hpp"
 
 namespace mite::scenarios {
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "scenarios/cli/cli.hpp"
+#include "scenarios/cli/exit_codes.hpp"
 #include "scenarios/config/load.hpp"
 #include "scenarios/cli/progress.hpp"
 #include "scenarios/sweep/sweep_runner.hpp"

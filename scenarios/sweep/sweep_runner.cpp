@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenarios/cli/cli.hpp"
+#include "scenarios/cli/exit_codes.hpp"
 #include "scenarios/config/load.hpp"
 #include "scenarios/run/output_files.hpp"
 #include "scenarios/cli/progress.hpp"

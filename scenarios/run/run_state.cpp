@@ -1,0 +1,49 @@
+#include "scenarios/run/run_state.hpp"
+
+#include <algorithm>
+
+#include "render/coverage_bound.hpp"
+#include "scenarios/run/priorities.hpp"
+
+namespace mite::scenarios {
+
+void reschedule_depletion(RunState& run, RobotRun& robot) {
+  run.scheduler.cancel(robot.depletion_event);
+  robot.depletion_event = {};
+  if (!robot.alive) return;
+  const auto at = robot.account->depletion_time();
+  if (!at) return;
+  const sim::Time when = std::max(*at, run.scheduler.now());
+  robot.depletion_event = run.scheduler.schedule_at(when, [&robot, when] { robot.account->advance(when); }, kPriorityPhysics);
+}
+
+TaskHost::TaskHost(RunState& run, RobotRun& robot, std::size_t task_index)
+    : run_(run), robot_(robot), index_(task_index), source_(robot.config->name + "/" + robot.config->tasks[task_index].name) {}
+
+sim::Time TaskHost::now() const { return run_.scheduler.now(); }
+const std::string& TaskHost::robot_name() const { return robot_.config->name; }
+const render::Image& TaskHost::frame() const { return robot_.frame; }
+const Eigen::Isometry3d& TaskHost::camera_pose() const { return robot_.frame_pose; }
+const robots::CameraMount& TaskHost::camera_mount() const { return robot_.config->camera->mount; }
+sim::BodyState TaskHost::body_state() const { return run_.world->body_state(robot_.body); }
+const render::LabelImage& TaskHost::labels() const { return robot_.labels; }
+
+// A card is a primitive with a class; run.scene is composed for this robot's latest exposure.
+bool TaskHost::some_card_can_cover(std::int64_t min_pixels) const {
+  const auto& camera = robot_.config->camera->config.camera;
+  for (const auto& p : run_.scene.primitives)
+    if (p.class_id > 0 && static_cast<std::int64_t>(render::max_pixels_covered(p, camera, robot_.frame_pose)) >= min_pixels)
+      return true;
+  return false;
+}
+
+energy::Placement TaskHost::invoke(const energy::TaskWork& work, PlacementTask::ResultCallback on_result) {
+  return robot_.tasks[index_].invoke(run_.scheduler, work, robot_.resources(run_.config->base_station),
+                                     [this] { reschedule_depletion(run_, robot_); }, std::move(on_result));
+}
+
+void TaskHost::record(std::string_view kind, std::initializer_list<double> values) {
+  run_.trace.record(run_.scheduler.now(), source_, kind, values);
+}
+
+}  // namespace mite::scenarios

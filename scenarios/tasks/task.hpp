@@ -1,0 +1,119 @@
+#pragma once
+// A task kind is one file, tasks/KIND.cpp (docs/TASKS.md "Adding a task kind"): how its keys
+// are read, what it does when it runs, how its work is counted, and its rows of report.json.
+// It sees the run only through a TaskContext: the time, the robot's sensors and latest frame,
+// its energy account through the placement machinery, and delivering a result at a time. The
+// event loop (run/) schedules it (on its period, or on every camera frame) and owns the rest.
+#include <any>
+#include <functional>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "autonomy/navigate/trajectory.hpp"
+#include "energy/usage.hpp"
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+#include "robots/imu.hpp"
+#include "scenarios/config/config.hpp"
+#include "scenarios/config/json_reader.hpp"
+#include "scenarios/config/read_cards.hpp"
+#include "scenarios/run/stage_profile.hpp"
+#include "scenarios/tasks/placement_task.hpp"
+
+namespace mite::scenarios {
+
+class InputFiles;
+
+// What a task may see and do while it runs. One per task, alive for the whole run, so a result
+// callback may keep it.
+class TaskContext {
+ public:
+  virtual ~TaskContext() = default;
+  virtual sim::Time now() const = 0;
+  virtual const std::string& robot_name() const = 0;
+  // The robot's latest exposure, noisy, as its software sees it; where its camera really was
+  // then (world from camera body), and how the camera sits on the body.
+  virtual const render::Image& frame() const = 0;
+  virtual const Eigen::Isometry3d& camera_pose() const = 0;
+  virtual const robots::CameraMount& camera_mount() const = 0;
+  // The robot's true state now (a dead-reckoning estimator starts from it).
+  virtual sim::BodyState body_state() const = 0;
+  // Whether any card could cover `min_pixels` of this frame (an upper bound, never an estimate:
+  // when false, the label pass would find no such card, so it need not be made).
+  virtual bool some_card_can_cover(std::int64_t min_pixels) const = 0;
+  // The label pass of this frame (made when a task wanted it: Task::wants_labels).
+  virtual const render::LabelImage& labels() const = 0;
+  // Starts one invocation of `work` now through the task's placement (priced, charged, the
+  // battery's depletion predicted again); `on_result` runs when its result arrives or is lost.
+  virtual energy::Placement invoke(const energy::TaskWork& work, PlacementTask::ResultCallback on_result) = 0;
+  // A trace record from ROBOT/TASK at the current time.
+  virtual void record(std::string_view kind, std::initializer_list<double> values) = 0;
+};
+
+// What a task's report rows may write beside report.json.
+class TaskOutputs {
+ public:
+  virtual ~TaskOutputs() = default;
+  virtual const std::string& robot_name() const = 0;
+  // A file in the run's output folder, written whole.
+  virtual void write_file(const std::string& name, const std::string& contents) = 0;
+  // With /outputs/kitti: writes `estimate` in the KITTI layout beside the camera's true poses and
+  // returns {estimate file, ground-truth file}; without, nothing.
+  virtual std::optional<std::pair<std::string, std::string>> kitti_estimate(const std::string& task,
+                                                                            const navigate::Trajectory& estimate) = 0;
+};
+
+// A task's run state.
+class Task {
+ public:
+  virtual ~Task() = default;
+  // On the task's period, or on every camera frame (after the exposure was paid for).
+  virtual void run(TaskContext& context) = 0;
+  // Frame tasks of a kind that needs_labels: whether this frame is worth the label pass to it.
+  // The pass is made when any of the robot's tasks wants it, before they run.
+  virtual bool wants_labels(const TaskContext&) const { return false; }
+  // Every IMU sample the robot's IMU takes (after the physics step that made it).
+  virtual void on_imu(const robots::ImuSample&, const Eigen::Vector3d& /*gravity_m_s2*/) {}
+  // Its row in report.json's robots[].SECTION (TaskKind::report_section); null for none.
+  virtual nlohmann::json report(TaskOutputs&) const { return nullptr; }
+};
+
+// What reading a task's own keys may use.
+struct TaskReadContext {
+  const std::optional<CameraSetup>& camera;  // the robot's camera, if any
+  InputFiles& files;                         // resolves and records the files a key names
+  LoadedClassifiers& classifiers;            // classifier weights read so far (read_cards.hpp)
+  Problems& problems;
+};
+
+enum class TaskTrigger {
+  period,        // every /period_s from /phase_s
+  camera_frame,  // every exposure of the robot's camera (the robot needs one)
+};
+
+struct TaskKind {
+  std::string name;            // /robots/N/tasks/M/kind
+  TaskTrigger trigger = TaskTrigger::period;
+  std::string report_section;  // robots[].SECTION of report.json holds its rows; empty: none
+  // Frame tasks that need the label pass run after the others, and after it.
+  bool needs_labels = false;
+  std::optional<Stage> stage;  // `mite run --profile` times its runs under this stage
+  // Reads the kind's own keys of task object `task` into `config` (name, placement and, for
+  // periodic kinds, period_s and phase_s are read by config/read_tasks.cpp).
+  std::function<void(ObjectReader& task, TaskReadContext& context, TaskConfig& config)> read;
+  std::function<std::unique_ptr<Task>(const TaskConfig& config)> make;
+};
+
+// Every task kind, in the order a scenario's "kind" lists them (tasks/task_kinds.cpp).
+const std::vector<TaskKind>& task_kinds();
+// The kind named `name`; throws std::logic_error for a name no kind has (config validated it).
+const TaskKind& task_kind(std::string_view name);
+
+}  // namespace mite::scenarios

@@ -1,0 +1,157 @@
+// The visual_odometry task: monocular VO (autonomy/navigate) on every camera frame, its scale
+// from the camera's true motion or from the robot's IMU, each pose delivered through the
+// placement machinery. Counting rule: vo_compute_work (tasks/vo_metrics.hpp) plus the inertial
+// dead reckoning's MACs per IMU sample; the frame goes up, a 3x4 float pose comes back.
+#include <algorithm>
+#include <optional>
+
+#include <opencv2/core.hpp>
+
+#include "autonomy/navigate/inertial_odometry.hpp"
+#include "autonomy/navigate/trajectory_metrics.hpp"
+#include "autonomy/navigate/visual_odometry.hpp"
+#include "render/camera.hpp"
+#include "robots/camera_mount.hpp"
+#include "scenarios/config/read_tasks.hpp"
+#include "scenarios/tasks/numeric_guards.hpp"
+#include "scenarios/tasks/task.hpp"
+#include "scenarios/tasks/vo_metrics.hpp"
+
+namespace mite::scenarios {
+namespace {
+
+class VisualOdometryTask : public Task {
+ public:
+  explicit VisualOdometryTask(const TaskConfig& config)
+      : config_(&config), settings_(&*config.visual_odometry), state_(navigate::initial_vo_state(settings_->params)) {}
+
+  void run(TaskContext& context) override {
+    const Eigen::Isometry3d world_from_optical = context.camera_pose() * Eigen::Isometry3d(render::body_from_optical());
+    if (truth_.empty()) first_world_from_optical_ = world_from_optical;
+    const navigate::Pose truth = first_world_from_optical_.inverse() * world_from_optical;
+    // Scale from the distance the camera really moved (the classic KITTI monocular set-up), or
+    // from the distance the robot's IMU says it moved, dead-reckoned from its state at the first frame.
+    double scale = truth_.empty() ? 0.0 : (truth.translation() - truth_.back().translation()).norm();
+    std::uint64_t inertial_samples = 0;
+    if (settings_->scale_source == ScaleSource::imu) {
+      if (!inertial_) {
+        const sim::BodyState body = context.body_state();
+        inertial_ = navigate::InertialState{context.now(), body.pose.orientation, body.linear_velocity, body.pose.position, 0};
+      }
+      const Eigen::Vector3d camera =
+          robots::world_from_camera(sim::Pose{inertial_->position_m, inertial_->world_from_body}, context.camera_mount())
+              .translation();
+      scale = truth_.empty() ? 0.0 : (camera - inertial_camera_position_).norm();
+      inertial_camera_position_ = camera;
+      inertial_samples = inertial_->samples - inertial_samples_charged_;
+      inertial_samples_charged_ = inertial_->samples;
+    }
+    const render::Image& frame = context.frame();
+    const cv::Mat image(frame.height, frame.width, CV_8UC1, const_cast<std::uint8_t*>(frame.pixels.data()));
+    const navigate::VoStepResult step = navigate::vo_step(state_, image.clone(), scale, settings_->params);
+    check_vo_pose(step.pose, context.robot_name(), config_->name, context.now());
+    const std::size_t index = estimate_.size();
+    estimate_.push_back(index == 0 ? navigate::Pose::Identity() : estimate_.back());  // until its result arrives
+    pose_delivered_.push_back(false);
+    truth_.push_back(truth);
+    times_.push_back(context.now());
+    pose_updates_ += step.pose_updated;
+    tracked_ += static_cast<std::int64_t>(step.tracked);
+    redetections_ += step.redetected;
+    work_ += step.work;
+
+    energy::TaskWork work;
+    work.compute = vo_compute_work(step.work);
+    work.compute.macs_fp32 += static_cast<std::int64_t>(inertial_samples * navigate::kInertialMacsPerSample);
+    work.input_bits = static_cast<std::int64_t>(frame.pixels.size()) * 8;  // the frame goes up
+    work.output_bits = 12 * 32;                                            // a 3x4 float pose comes back
+    const navigate::Pose pose = step.pose;
+    TaskContext* on = &context;
+    context.invoke(work, [this, on, pose, index](energy::Placement where, sim::Time latency, bool delivered) {
+      const Eigen::Vector3d p = pose.translation();
+      on->record(delivered ? "pose" : "lost",
+                 {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), p.x(), p.y(), p.z()});
+      if (delivered) set_delivered_pose(index, pose);
+      else ++poses_lost_;
+    });
+  }
+
+  void on_imu(const robots::ImuSample& sample, const Eigen::Vector3d& gravity) override {
+    if (inertial_)
+      navigate::propagate(*inertial_, navigate::InertialSample{sample.time, sample.specific_force_m_s2, sample.angular_rate_rad_s},
+                          gravity);
+  }
+
+  // Accuracy against the camera's true motion. The KITTI relative error uses sub-sequence
+  // lengths of 10 %, 20 %, ..., 80 % of the path (KITTI's 100-800 m are longer than a
+  // microrobot's runs).
+  nlohmann::json report(TaskOutputs& outputs) const override {
+    const auto frames = static_cast<std::int64_t>(truth_.size());
+    const std::string csv = "trajectory_" + outputs.robot_name() + "_" + config_->name + ".csv";
+    nlohmann::json row = {{"task", config_->name},
+                          {"detector", navigate::to_string(settings_->params.detector.kind)},
+                          {"scale_source", settings_->scale_source == ScaleSource::imu ? "imu" : "truth"},
+                          {"frames", frames},
+                          {"poses_delivered", std::count(pose_delivered_.begin(), pose_delivered_.end(), true)},
+                          {"poses_lost", poses_lost_},
+                          {"pose_updates", pose_updates_},
+                          {"redetections", redetections_},
+                          {"mean_tracked", frames ? static_cast<double>(tracked_) / static_cast<double>(frames) : 0.0},
+                          {"path_length_m", path_length(truth_)},
+                          {"trajectory_csv", csv}};
+    if (frames > 0) row["work_per_frame"] = vo_work_per_frame_json(work_, frames);
+    add_vo_accuracy_json(row, estimate_, truth_);
+    if (const auto kitti = outputs.kitti_estimate(config_->name, estimate_)) {
+      row["kitti_estimate"] = kitti->first;
+      row["kitti_ground_truth"] = kitti->second;
+    }
+    std::vector<double> times;
+    for (const sim::Time t : times_) times.push_back(sim::to_seconds(t));
+    outputs.write_file(csv, vo_trajectory_csv(times, truth_, estimate_, &first_world_from_optical_));
+    return row;
+  }
+
+ private:
+  // Frame `frame`'s pose has arrived: it is the estimate for that frame and for the frames after
+  // it up to the next one whose pose had already arrived (results can overtake each other when
+  // one needed retransmissions).
+  void set_delivered_pose(std::size_t frame, const navigate::Pose& pose) {
+    pose_delivered_[frame] = true;
+    estimate_[frame] = pose;
+    for (std::size_t k = frame + 1; k < estimate_.size() && !pose_delivered_[k]; ++k) estimate_[k] = pose;
+  }
+
+  const TaskConfig* config_;
+  const VisualOdometryConfig* settings_;
+  navigate::VoState state_;
+  // Camera-to-world in the first frame's optical frame, one per frame. `estimate_` is the pose the
+  // robot had received for each frame: the frame's own once its result is delivered, else the
+  // last delivered one before it (the start pose before any).
+  navigate::Trajectory estimate_, truth_;
+  std::vector<bool> pose_delivered_;
+  std::int64_t poses_lost_ = 0;
+  std::vector<sim::Time> times_;
+  Eigen::Isometry3d first_world_from_optical_ = Eigen::Isometry3d::Identity();
+  std::int64_t pose_updates_ = 0, tracked_ = 0, redetections_ = 0;
+  navigate::VoStepWork work_;  // summed over the frames, for the report's per-frame counts
+  // Scale source "imu": dead reckoning from the robot's IMU, started at the first frame.
+  std::optional<navigate::InertialState> inertial_;
+  Eigen::Vector3d inertial_camera_position_ = Eigen::Vector3d::Zero();  // at the previous frame
+  std::uint64_t inertial_samples_charged_ = 0;
+};
+
+}  // namespace
+
+TaskKind task_kind_visual_odometry() {
+  return {.name = "visual_odometry",
+          .trigger = TaskTrigger::camera_frame,
+          .report_section = "navigation",
+          .needs_labels = false,
+          .stage = Stage::visual_odometry,
+          .read = [](ObjectReader& task, TaskReadContext& c, TaskConfig& config) {
+            config.visual_odometry = read_visual_odometry(task, c.camera, c.files, c.problems);
+          },
+          .make = [](const TaskConfig& config) -> std::unique_ptr<Task> { return std::make_unique<VisualOdometryTask>(config); }};
+}
+
+}  // namespace mite::scenarios
