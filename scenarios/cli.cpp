@@ -209,10 +209,8 @@ int run_cli(int argc, char** argv) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   CLI::App app{"mite: a deterministic discrete-event simulator of millimetre-scale robots with energy accounting.\n"
                "Runs JSON scenarios headless and writes a report (report.json) per run.\n"
-               "Exit codes: 0 ok, 1 other error, 2 bad input, 3 simulation failure, 4 results differ from
-"
-               "--expect-hash (run) or --expect-results (sweep); `run`, `train` and `sweep` stopped by SIGINT,
-"
+               "Exit codes: 0 ok, 1 other error, 2 bad input, 3 simulation failure, 4 results differ from\n"
+               "--expect-hash (run) or --expect-results (sweep); `run`, `train` and `sweep` stopped by SIGINT,\n"
                "SIGTERM or SIGHUP write nothing more and exit 130, 143 or 129 (128 + the signal).",
                "mite"};
   app.set_version_flag("--version", std::string("mite ") + build_info::version + " (" + build_info::build_type + ", " +

@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "scenarios/learn/json_document.hpp"
+#include "scenarios/input_files.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/read_energy.hpp"
 #include "scenarios/read_render.hpp"
@@ -84,7 +85,8 @@ KittiVoConfig load_kitti_vo_file(const std::string& path, const std::vector<std:
     in.height = c.height;
   }
   ObjectReader vo = root.object("visual_odometry");
-  c.visual_odometry = read_visual_odometry(vo, camera, base_dir.string(), problems);
+  InputFiles files(base_dir);  // a SLIPD mask is read as a scenario's is: bounded, resolved against this file
+  c.visual_odometry = read_visual_odometry(vo, camera, files, problems);
   vo.finish();
   if (c.visual_odometry.scale_source == ScaleSource::imu)
     problems.add("/visual_odometry/scale_source", "\"imu\" needs a robot's IMU; a KITTI sequence run takes its scale from the poses (\"truth\")");
