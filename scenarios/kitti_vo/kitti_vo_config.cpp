@@ -3,9 +3,11 @@
 #include <exception>
 
 #include "scenarios/learn/json_document.hpp"
+#include "scenarios/config/input_files.hpp"
 #include "scenarios/config/load.hpp"
 #include "scenarios/config/read_energy.hpp"
 #include "scenarios/config/read_render.hpp"
+#include "scenarios/config/read_tasks.hpp"
 #include "sim/sha256.hpp"
 
 namespace mite::scenarios {
@@ -84,8 +86,7 @@ KittiVoConfig load_kitti_vo_file(const std::string& path, const std::vector<std:
     in.height = c.height;
   }
   ObjectReader vo = root.object("visual_odometry");
-  // A Leaky-SLIPD mask the config names resolves against its folder, as a scenario's does.
-  InputFiles files(base_dir.empty() ? fs::path(".") : base_dir);
+  InputFiles files(base_dir);  // a SLIPD mask is read as a scenario's is: bounded, resolved against this file
   c.visual_odometry = read_visual_odometry(vo, camera, files, problems);
   vo.finish();
   if (c.visual_odometry.scale_source == ScaleSource::imu)
