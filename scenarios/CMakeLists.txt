@@ -20,10 +20,12 @@ add_library(mite_scenarios
   config/json_reader.cpp
   config/input_files.cpp
   config/load.cpp
+  config/read_world.cpp
+  config/read_outputs.cpp
   config/read_energy.cpp
   config/read_tasks.cpp
   config/read_robots.cpp
-  config/read_render.cpp
+  config/read_camera.cpp
   config/read_cards.cpp
   run/scene_builder.cpp
   run/robot_model.cpp

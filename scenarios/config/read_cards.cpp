@@ -10,7 +10,7 @@
 #include "autonomy/classify/train_job.hpp"
 #include "autonomy/nn/safetensors.hpp"
 #include "render/image.hpp"
-#include "scenarios/config/read_render.hpp"
+#include "scenarios/config/read_camera.hpp"
 
 namespace mite::scenarios {
 namespace {

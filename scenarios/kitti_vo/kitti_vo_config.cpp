@@ -6,7 +6,7 @@
 #include "scenarios/config/input_files.hpp"
 #include "scenarios/config/load.hpp"
 #include "scenarios/config/read_energy.hpp"
-#include "scenarios/config/read_render.hpp"
+#include "scenarios/config/read_camera.hpp"
 #include "scenarios/config/read_tasks.hpp"
 #include "sim/sha256.hpp"
 

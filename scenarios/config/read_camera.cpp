@@ -1,4 +1,4 @@
-#include "scenarios/config/read_render.hpp"
+#include "scenarios/config/read_camera.hpp"
 
 #include <cmath>
 #include <filesystem>
