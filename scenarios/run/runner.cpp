@@ -34,6 +34,18 @@ Eigen::Isometry3d camera_pose(const RunState& run, const RobotRun& robot) {
   return robots::world_from_camera(run.world->body_state(robot.body).pose, robot.config->camera->mount);
 }
 
+// One physics step; on divergence the run stops there with `failure` set.
+bool step_world(RunState& run, std::string& failure) {
+  try {
+    run.world->step();
+  } catch (const sim::PhysicsDivergence& e) {
+    failure = e.what();
+    run.scheduler.stop();
+    return false;
+  }
+  return true;
+}
+
 void sample_state(RunState& run) {
   for (const RobotRun& robot : run.robots) {
     const auto s = run.world->body_state(robot.body);
@@ -191,13 +203,7 @@ RunResult take_snapshot(RunState& run, const SnapshotRequest& request) {
   run.scheduler.every(run.config->physics.dt, run.config->physics.dt, [&] {
     const sim::Time step_start = run.world->time();
     for (auto& r : run.robots) r.model->apply_controls(step_start);
-    try {
-      run.world->step();
-    } catch (const sim::PhysicsDivergence& e) {
-      failure = e.what();
-      run.scheduler.stop();
-      return;
-    }
+    if (!step_world(run, failure)) return;
     for (auto& r : run.robots) r.model->after_step();
   }, kPriorityPhysics);
   RunResult result;
@@ -303,13 +309,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
     const sim::Time step_start = run.world->time();
     for (auto& robot : run.robots)
       if (robot.alive) robot.model->apply_controls(step_start);
-    try {
-      run.world->step();
-    } catch (const sim::PhysicsDivergence& e) {
-      failure = e.what();
-      run.scheduler.stop();
-      return;
-    }
+    if (!step_world(run, failure)) return;
     for (auto& robot : run.robots) {
       if (!robot.alive) continue;
       robot.model->after_step();

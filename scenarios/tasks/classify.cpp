@@ -121,18 +121,15 @@ class ClassifyTask : public Task {
   energy::ComputeWork work_;  // summed over the inferences, as counted for the ledger
 };
 
+void read_classify_task(ObjectReader& task, TaskReadContext& c, TaskConfig& config) {
+  config.classify = read_classify(task, c.files, c.classifiers, c.problems);
+}
+
 }  // namespace
 
 TaskKind task_kind_classify() {
-  return {.name = "classify",
-          .trigger = TaskTrigger::camera_frame,
-          .report_section = "classification",
-          .needs_labels = true,
-          .stage = Stage::classifier,
-          .read = [](ObjectReader& task, TaskReadContext& c, TaskConfig& config) {
-            config.classify = read_classify(task, c.files, c.classifiers, c.problems);
-          },
-          .make = [](const TaskConfig& config) -> std::unique_ptr<Task> { return std::make_unique<ClassifyTask>(config); }};
+  return {.name = "classify", .trigger = TaskTrigger::camera_frame, .report_section = "classification", .needs_labels = true,
+          .stage = Stage::classifier, .read = read_classify_task, .make = make_task<ClassifyTask>};
 }
 
 }  // namespace mite::scenarios

@@ -111,6 +111,12 @@ struct TaskKind {
   std::function<std::unique_ptr<Task>(const TaskConfig& config)> make;
 };
 
+// TaskKind::make for a Task constructed from its config.
+template <class T>
+std::unique_ptr<Task> make_task(const TaskConfig& config) {
+  return std::make_unique<T>(config);
+}
+
 // Every task kind, in the order a scenario's "kind" lists them (tasks/task_kinds.cpp).
 const std::vector<TaskKind>& task_kinds();
 // The kind named `name`; throws std::logic_error for a name no kind has (config validated it).

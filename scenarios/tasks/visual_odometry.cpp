@@ -140,18 +140,16 @@ class VisualOdometryTask : public Task {
   std::uint64_t inertial_samples_charged_ = 0;
 };
 
+void read_visual_odometry_task(ObjectReader& task, TaskReadContext& c, TaskConfig& config) {
+  config.visual_odometry = read_visual_odometry(task, c.camera, c.files, c.problems);
+}
+
 }  // namespace
 
 TaskKind task_kind_visual_odometry() {
-  return {.name = "visual_odometry",
-          .trigger = TaskTrigger::camera_frame,
-          .report_section = "navigation",
-          .needs_labels = false,
-          .stage = Stage::visual_odometry,
-          .read = [](ObjectReader& task, TaskReadContext& c, TaskConfig& config) {
-            config.visual_odometry = read_visual_odometry(task, c.camera, c.files, c.problems);
-          },
-          .make = [](const TaskConfig& config) -> std::unique_ptr<Task> { return std::make_unique<VisualOdometryTask>(config); }};
+  return {.name = "visual_odometry", .trigger = TaskTrigger::camera_frame, .report_section = "navigation",
+          .needs_labels = false, .stage = Stage::visual_odometry, .read = read_visual_odometry_task,
+          .make = make_task<VisualOdometryTask>};
 }
 
 }  // namespace mite::scenarios

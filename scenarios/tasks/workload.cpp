@@ -39,13 +39,9 @@ class WorkloadTask : public Task {
 }  // namespace
 
 TaskKind task_kind_workload() {
-  return {.name = "workload",
-          .trigger = TaskTrigger::period,
-          .report_section = "",  // its tally in robots[].tasks is all it reports
-          .needs_labels = false,
-          .stage = std::nullopt,  // its time counts as "other"
-          .read = read_workload,
-          .make = [](const TaskConfig& config) -> std::unique_ptr<Task> { return std::make_unique<WorkloadTask>(config); }};
+  // No report section (its tally in robots[].tasks is all it reports), no stage (its time counts as "other").
+  return {.name = "workload", .trigger = TaskTrigger::period, .report_section = "", .needs_labels = false,
+          .stage = std::nullopt, .read = read_workload, .make = make_task<WorkloadTask>};
 }
 
 }  // namespace mite::scenarios
