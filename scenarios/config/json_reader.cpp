@@ -269,9 +269,4 @@ ObjectReader ArrayReader::object(std::size_t i) {
   return ObjectReader(e, path_ + "/" + std::to_string(i), problems_);
 }
 
-sim::Time read_duration(ObjectReader& o, const std::string& key, double fallback_s, Range range, bool required) {
-  const double seconds = required ? o.required_number(key, range) : o.number(key, fallback_s, range);
-  return sim::from_seconds(seconds);
-}
-
 }  // namespace mite::scenarios

@@ -13,8 +13,6 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "sim/time.hpp"
-
 namespace mite::scenarios {
 
 using Json = nlohmann::json;
@@ -112,8 +110,5 @@ class ArrayReader {
   std::string path_;
   Problems& problems_;
 };
-
-// A duration key in seconds (`required`: no fallback), as integer nanoseconds.
-sim::Time read_duration(ObjectReader& o, const std::string& key, double fallback_s, Range range, bool required);
 
 }  // namespace mite::scenarios

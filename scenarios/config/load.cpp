@@ -9,6 +9,7 @@
 #include "scenarios/config/read_energy.hpp"
 #include "scenarios/config/read_tasks.hpp"
 #include "scenarios/config/read_camera.hpp"
+#include "scenarios/config/read_duration.hpp"
 #include "scenarios/config/read_outputs.hpp"
 #include "scenarios/config/read_robots.hpp"
 #include "scenarios/config/read_world.hpp"

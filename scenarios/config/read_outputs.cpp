@@ -1,5 +1,7 @@
 #include "scenarios/config/read_outputs.hpp"
 
+#include "scenarios/config/read_duration.hpp"
+
 namespace mite::scenarios {
 
 OutputsConfig read_outputs(ObjectReader outputs, const std::string& scenario_name) {

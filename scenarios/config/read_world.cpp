@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scenarios/config/read_cards.hpp"
+#include "scenarios/config/read_duration.hpp"
 #include "scenarios/config/read_camera.hpp"
 
 namespace mite::scenarios {
