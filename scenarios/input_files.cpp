@@ -29,7 +29,7 @@ std::vector<std::uint8_t> InputFiles::read(const std::string& key, const std::st
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {  // a dangling link too: say where mite looked
     const bool relative = !std::filesystem::path(file).is_absolute();
-    throw sim::BadInputFile("no such file: " + sim::printable(file) +
+    throw MissingInputFile("no such file: " + sim::printable(file) +
                             (relative ? " (resolved against the scenario's folder to " + sim::printable(path) + ")" : ""));
   }
   std::vector<std::uint8_t> bytes = read_bytes(path);

@@ -14,8 +14,15 @@
 #include <vector>
 
 #include "scenarios/config.hpp"
+#include "sim/bounded_file.hpp"
 
 namespace mite::scenarios {
+
+// A file a scenario names that is not there; its message already says where mite looked.
+class MissingInputFile : public sim::BadInputFile {
+ public:
+  using sim::BadInputFile::BadInputFile;
+};
 
 class InputFiles {
  public:
@@ -23,8 +30,8 @@ class InputFiles {
 
   // `file` as the scenario names it, resolved against the scenario's folder.
   std::string resolve(const std::string& file) const;
-  // Reads the file named at `key` (at most max_bytes) and records it. Throws sim::BadInputFile,
-  // for a missing file with the path a relative name resolved to.
+  // Reads the file named at `key` (at most max_bytes) and records it. Throws sim::BadInputFile;
+  // MissingInputFile, naming the path a relative name resolved to, when there is no such file.
   std::vector<std::uint8_t> read(const std::string& key, const std::string& file, std::uint64_t max_bytes);
   // The same with the format's own bounded reader (nn::read_safetensors_bytes), given the path.
   std::vector<std::uint8_t> read(const std::string& key, const std::string& file,

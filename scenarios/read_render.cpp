@@ -18,6 +18,8 @@ std::shared_ptr<const render::Image> read_image_input(InputFiles& files, const s
   std::vector<std::uint8_t> bytes;
   try {
     bytes = files.read(key, file, render::ImageLimits{}.max_file_bytes);
+  } catch (const MissingInputFile&) {
+    throw;
   } catch (const sim::BadInputFile& e) {
     throw sim::BadInputFile(std::string("image file ") + e.what());
   }

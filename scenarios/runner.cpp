@@ -73,6 +73,7 @@ struct VoRun {
   // robot had received for each frame: the frame's own once its result is delivered, else the
   // last delivered one before it (the start pose before any); see set_delivered_pose.
   navigate::Trajectory estimate, truth;
+  navigate::Trajectory produced;  // each frame's pose as VO produced it, delivered or not (/outputs/kitti)
   std::vector<bool> pose_delivered;
   std::int64_t poses_lost = 0;
   std::vector<sim::Time> times;
@@ -295,6 +296,7 @@ void run_visual_odometry_step(RunState& run, RobotRun& robot, VoRun& vo, const E
   const std::size_t frame = vo.estimate.size();
   vo.estimate.push_back(frame == 0 ? navigate::Pose::Identity() : vo.estimate.back());  // until its result arrives
   vo.pose_delivered.push_back(false);
+  vo.produced.push_back(step.pose);
   vo.truth.push_back(truth);
   vo.times.push_back(run.scheduler.now());
   vo.pose_updates += step.pose_updated;
@@ -769,7 +771,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
     // /outputs/kitti: each VO task's estimate beside the true poses, for the KITTI devkit and evo.
     for (std::size_t v = 0; run.kitti && v < robot.visual_odometry.size(); ++v) {
       const VoRun& vo = robot.visual_odometry[v];
-      navigation[v]["kitti_estimate"] = run.kitti->add_estimate(i, vo.config->name, vo.estimate);
+      navigation[v]["kitti_estimate"] = run.kitti->add_estimate(i, vo.config->name, vo.produced);
       navigation[v]["kitti_ground_truth"] = (fs::path("kitti") / robot.config->name / "poses" / "00.txt").string();
     }
     robots.push_back({{"id", i},

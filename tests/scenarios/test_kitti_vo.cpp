@@ -29,10 +29,15 @@ namespace {
 const std::string kExample = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/visual_odometry.json";
 
 // The example scenario's VO task, run for `duration_s` with /outputs/kitti: its output folder.
+// Its processor is made fast enough that each pose reaches the robot well before the next frame
+// (a result's time does not change the pose), so a run that ends after its last frame's result
+// holds every pose VO produced.
 std::string exported_run(double duration_s) {
   mite::scenarios::LoadOptions options;
   options.overrides.push_back(mite::scenarios::parse_override("/duration_s=" + std::to_string(duration_s)));
   options.overrides.push_back(mite::scenarios::parse_override("/outputs/kitti=true"));
+  options.overrides.push_back(mite::scenarios::parse_override("/robots/0/processor/macs_per_second=1e11"));
+  options.overrides.push_back(mite::scenarios::parse_override("/robots/0/processor/elementwise_ops_per_second=1e11"));
   const auto config = mite::scenarios::load_scenario_file(kExample, options);
   mite::scenarios::RunOptions run;
   run.out_dir = mite::testing::make_temp_dir("kitti_vo_run") + "/out";
@@ -60,9 +65,13 @@ json run_vo(const std::vector<std::string>& arguments, int expected_exit = 0) {
 }  // namespace
 
 TEST(KittiVo, ReproducesTheScenariosEstimateOnItsKittiExport) {
-  const std::string run_dir = exported_run(0.5);
+  // The run ends after the last frame's pose reached the robot (frame 15 at 0.5 s), so the
+  // report's errors (over the poses the robot held) are over the poses VO produced, which
+  // `mite vo` reproduces.
+  const std::string run_dir = exported_run(0.51);
   const json run_report = json::parse(read_text_file(run_dir + "/report.json"));
   const json& nav = run_report["robots"][0]["navigation"][0];
+  ASSERT_EQ(nav["poses_delivered"], nav["frames"]);
   const std::string dir = mite::testing::make_temp_dir("kitti_vo");
   const std::string config = write_config(dir, {{"sequence", run_dir + "/kitti/rig/sequences/00"},
                                                 {"poses", run_dir + "/kitti/rig/poses/00.txt"},

@@ -84,18 +84,27 @@ TEST(NavigationRun, OffloadingSendsEveryFrame) {
   EXPECT_EQ(task["delivered"], delivered);
   EXPECT_LT(delivered, onboard_nav["poses_delivered"].get<std::int64_t>());
   EXPECT_NEAR(static_cast<double>(frames - delivered), 1.31072 * 30, 1.5);  // 30 frames a second
-  // frame, time_s, truth x y z, then the estimate's x y z.
+  // frame, time_s, truth x y z, then the estimate's x y z (in the first frame's optical frame).
   const auto estimate_of = [](const std::string& line) {
     std::size_t at = 0;
     for (int comma = 0; comma < 5; ++comma) at = line.find(',', at) + 1;
-    return line.substr(at);
+    std::size_t end = at;
+    for (int comma = 0; comma < 3; ++comma) end = line.find(',', end + 1);
+    return line.substr(at, end == std::string::npos ? std::string::npos : end - at);
   };
   std::ifstream offloaded_csv(dir + "/" + offloaded_nav["trajectory_csv"].get<std::string>());
   std::ifstream onboard_csv(onboard_dir + "/" + onboard_nav["trajectory_csv"].get<std::string>());
+  // The last three columns, the estimate after ATE's alignment, depend on the whole estimate
+  // (the stale poses at the end included), so they are left out of the frame-by-frame check.
+  const auto before_alignment = [](const std::string& line) {
+    std::size_t at = line.size();
+    for (int comma = 0; comma < 3; ++comma) at = line.rfind(',', at - 1);
+    return line.substr(0, at);
+  };
   std::string a, b, last_delivered;
   for (std::int64_t frame = -1; std::getline(offloaded_csv, a) && std::getline(onboard_csv, b); ++frame) {
     if (frame < delivered) {
-      EXPECT_EQ(a, b) << "frame " << frame;  // the header, and every frame whose pose arrived
+      EXPECT_EQ(before_alignment(a), before_alignment(b)) << "frame " << frame;  // the header, and every frame whose pose arrived
       last_delivered = estimate_of(a);
     } else {
       EXPECT_EQ(estimate_of(a), last_delivered) << "frame " << frame;
@@ -225,8 +234,13 @@ TEST(NavigationRun, KittiExportReadsBackAsTheRunSawIt) {
 // named in the report): the translations of the trajectory CSV, and rotations whose KITTI
 // relative error, computed from the two files alone, is the report's.
 TEST(NavigationRun, KittiExportHoldsEachVoTasksEstimate) {
-  const auto [report, dir] = run_vo({"/duration_s=0.5", "/outputs/kitti=true"});
+  // A processor fast enough that each pose reaches the robot long before the next frame, and a
+  // run that ends after the last frame's result (frame 15 at 0.5 s): the estimate the robot holds
+  // and the one VO produced are the same.
+  const auto [report, dir] = run_vo({"/duration_s=0.51", "/outputs/kitti=true", "/robots/0/processor/macs_per_second=1e11",
+                                     "/robots/0/processor/elementwise_ops_per_second=1e11"});
   const json& nav = report["robots"][0]["navigation"][0];
+  ASSERT_EQ(nav["poses_delivered"], nav["frames"]);
   ASSERT_EQ(nav["kitti_estimate"], "kitti/rig/results/" + nav["task"].get<std::string>() + "/00.txt");
   ASSERT_EQ(nav["kitti_ground_truth"], "kitti/rig/poses/00.txt");
   const auto estimate = mite::navigate::read_kitti_poses(dir + "/" + nav["kitti_estimate"].get<std::string>());
