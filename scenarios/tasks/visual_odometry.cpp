@@ -53,6 +53,7 @@ class VisualOdometryTask : public Task {
     const std::size_t index = estimate_.size();
     estimate_.push_back(index == 0 ? navigate::Pose::Identity() : estimate_.back());  // until its result arrives
     pose_delivered_.push_back(false);
+    produced_.push_back(step.pose);
     truth_.push_back(truth);
     times_.push_back(context.now());
     pose_updates_ += step.pose_updated;
@@ -101,7 +102,7 @@ class VisualOdometryTask : public Task {
                           {"trajectory_csv", csv}};
     if (frames > 0) row["work_per_frame"] = vo_work_per_frame_json(work_, frames);
     add_vo_accuracy_json(row, estimate_, truth_);
-    if (const auto kitti = outputs.kitti_estimate(config_->name, estimate_)) {
+    if (const auto kitti = outputs.kitti_estimate(config_->name, produced_)) {
       row["kitti_estimate"] = kitti->first;
       row["kitti_ground_truth"] = kitti->second;
     }
@@ -128,6 +129,7 @@ class VisualOdometryTask : public Task {
   // robot had received for each frame: the frame's own once its result is delivered, else the
   // last delivered one before it (the start pose before any).
   navigate::Trajectory estimate_, truth_;
+  navigate::Trajectory produced_;  // each frame's pose as VO produced it, delivered or not (/outputs/kitti)
   std::vector<bool> pose_delivered_;
   std::int64_t poses_lost_ = 0;
   std::vector<sim::Time> times_;
