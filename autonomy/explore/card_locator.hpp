@@ -1,0 +1,29 @@
+#pragma once
+// Where a seen card is: from the (estimated) camera pose, the card's bearing (the centre of its
+// pixel box) and its apparent size (distance = fx * width_m / box width in pixels). Monocular,
+// so the size is the only depth cue; a card seen obliquely looks narrower and is placed too far.
+#include <Eigen/Geometry>
+
+#include "autonomy/explore/coverage.hpp"
+
+namespace mite::explore {
+
+// Pixel columns u_min..u_max and rows v_min..v_max covered by the card, inclusive: its width in
+// pixels is u_max - u_min + 1 (pixel centres at integers, so a card spanning [a, b] in continuous
+// image coordinates covers about b - a pixels).
+struct PixelBox { int u_min = 0, v_min = 0, u_max = 0, v_max = 0; };
+
+struct CardFix {
+  Eigen::Vector3d position_m{0, 0, 0};  // the card's centre in the world
+  double distance_m = 0;                // from the camera's optical centre to position_m
+  sim::OpCounts ops;
+};
+
+// Depth z = fx * card_width_m / (u_max - u_min + 1); the ray through the box centre
+// ((u_min + u_max) / 2, (v_min + v_max) / 2) scaled to that depth, taken to the world.
+// Counting rule: 12 fp32 MACs (3 for the ray at depth, 9 for the rotation) + 9 element-wise ops
+// (box centre and width, 3 divisions, 3 translation adds) + 1 for the distance's square root.
+CardFix locate_card(const GroundCamera&, const Eigen::Isometry3d& world_from_camera, const PixelBox&,
+                    double card_width_m);
+
+}  // namespace mite::explore
