@@ -21,8 +21,9 @@ struct CardFix {
 
 // Depth z = fx * card_width_m / (u_max - u_min + 1); the ray through the box centre
 // ((u_min + u_max) / 2, (v_min + v_max) / 2) scaled to that depth, taken to the world.
-// Counting rule: 12 fp32 MACs (3 for the ray at depth, 9 for the rotation) + 9 element-wise ops
-// (box centre and width, 3 divisions, 3 translation adds) + 1 for the distance's square root.
+// Counting rule: 15 fp32 MACs (fx * width_m, the ray's 2 scalings by depth, the 9 of the
+// rotation, 3 for the distance) + 14 element-wise ops (box centre 4, width 1, depth's division 1,
+// the ray's 2 offsets and 2 divisions, 3 translation adds, the square root).
 CardFix locate_card(const GroundCamera&, const Eigen::Isometry3d& world_from_camera, const PixelBox&,
                     double card_width_m);
 

@@ -21,10 +21,12 @@ struct GroundCamera {
 // v likewise), and no blocked cell lies on the ground segment from the camera's foot to it
 // (blocked cells are opaque: their height is unknown, so assume they hide what is behind).
 // Seen cells that were unknown become free; blocked cells are neither seen nor changed.
-// Counting rule, per cell tested (the disc of max_range_m around the camera's foot, its bounding
-// box): 6 fp32 MACs (rotating the ground point; z = 0 saves a column) + 3 MACs (the range) +
-// 5 element-wise ops (translation adds, two divisions) + 6 comparisons (depth, range, 4 bounds);
-// per cell passed on an occlusion walk: 1 comparison + 1 element-wise op (the step).
+// Counting rule: per cell of the box around the camera's foot (half side max_range_m), 1
+// comparison (already seen or blocked cells are skipped); per cell tested, 6 fp32 MACs (rotating
+// the ground point: z = 0 saves a column) + 3 (the squared range) + 3 element-wise ops (the
+// translation) + 2 comparisons (depth, range); per cell in range in front, 2 MACs + 2 element-wise
+// (the projection's scalings and divisions) + 4 comparisons (image bounds); per cell passed on the
+// occlusion walk, 1 comparison + 1 element-wise op (the step).
 sim::OpCounts mark_seen(GridMap&, const Eigen::Isometry3d& world_from_camera, const GroundCamera&);
 
 }  // namespace mite::explore

@@ -32,10 +32,11 @@ struct FinderStep { std::optional<FoundCard> newly_found; sim::OpCounts ops; };
 // group that reaches frames_to_confirm sightings becomes a found card at the mean of its
 // positions, time of the confirming sighting, and leaves pending. Sightings of other classes at
 // the same place do not reset a group: agreement is counted, not required to be consecutive.
-// Counting rule: 1 comparison for the confidence test; per found card or group of the class
-// looked at, 1 comparison (class) + 3 element-wise ops (offsets) + 3 fp32 MACs (squared distance)
-// + 1 comparison (radius); 3 element-wise ops to add the position to its group, and 3 MACs
-// (the mean) on confirmation.
+// Counting rule: 1 comparison for the confidence test; per found card and pending group looked
+// at, 1 comparison (class); for those of the sighting's class, 3 element-wise ops (offsets) +
+// 3 fp32 MACs (squared distance) + 1 comparison (radius) + 1 (nearest so far, groups only), and
+// for a group its mean first (3 element-wise ops per member + 3 divisions); the confirmed card's
+// mean likewise.
 FinderStep add_sighting(FinderState&, const Sighting&, const FinderParams&);
 
 }  // namespace mite::explore

@@ -2,4 +2,5 @@
 mite_add_test(test_explore
   SOURCES
     grid_map_test.cpp
+    planner_test.cpp
   LIBS mite_explore)
