@@ -3,4 +3,6 @@ mite_add_test(test_explore
   SOURCES
     grid_map_test.cpp
     planner_test.cpp
+    frontier_test.cpp
+    coverage_test.cpp
   LIBS mite_explore)
