@@ -5,4 +5,7 @@ mite_add_test(test_explore
     planner_test.cpp
     frontier_test.cpp
     coverage_test.cpp
+    card_locator_test.cpp
+    target_finder_test.cpp
+    energy_return_test.cpp
   LIBS mite_explore)
