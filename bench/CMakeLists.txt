@@ -7,7 +7,7 @@ function(mite_add_bench name)
 endfunction()
 
 # One file per product folder, so each module's benchmarks are declared beside each other.
-foreach(module sim energy robots render nn classify navigate locomote scenarios sweep)
+foreach(module sim energy robots render nn classify navigate locomote explore scenarios sweep)
   if(NOT module IN_LIST MITE_SKIP_DIRS)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${module}.cmake OPTIONAL)
   endif()
