@@ -25,7 +25,7 @@ struct GoalResult { std::optional<Eigen::Vector2d> goal_m; Path path; sim::OpCou
 // (Dijkstra from from_m's cell; equal lengths go to the lower cell index), its centre as goal_m
 // and the simplified path to it. No goal when there is no such frontier reachable: everything
 // reachable is seen (or from_m is outside the grid).
-// Counting rule: 1 comparison per grid cell and per 4-neighbour looked at for being a frontier,
+// Counting rule: 1 comparison (start in the grid); 1 per grid cell and per 4-neighbour looked at for being a frontier,
 // 1 per neighbour looked at when labelling clusters, 2 fp32 MACs + 2 comparisons per frontier
 // cell (cluster size, distance), then the search and simplification by plan_path's rule (with no
 // heuristic ops: Dijkstra).

@@ -34,12 +34,13 @@ struct PlanResult { Path path; sim::OpCounts ops; };
 // outside the grid, the goal cell is blocked, no path exists, or max_expansions is reached first.
 // The start cell is always allowed (a robot standing on a bumped cell can leave it). Ties in the
 // open list are broken by cell index, so the same map always gives the same path.
-// Counting rule (comparisons unless said): 1 per grid cell for passability; with a clearance of
-// r cells, 2 fp32 MACs + 1 per offset of the (2r + 1)^2 square (the disc), 1 per blocked cell and
-// disc offset, 1 per neighbour looked at in the start's and goal's clearance regions; 1 per heap
-// sift step (push and pop); per pop 1 (stale entry) + 1 (goal); per neighbour 2 (in grid,
-// passable) + 1 for a diagonal (corner cut) + 2 (closed, cost improvement); per push 2 element-wise
-// ops (g + step, f = g + h) + 4 for the octile heuristic; 1 per cell walked when simplifying.
+// Counting rule (comparisons unless said): 3 for the end points (in grid, goal blocked); 1 per
+// grid cell for passability; with a clearance of r cells, 2 fp32 MACs + 1 per offset of the
+// (2r + 1)^2 square (the disc), 1 per blocked cell and disc offset, 1 per neighbour looked at in
+// the start's and goal's clearance regions; 1 per heap sift step (push and pop); per pop 1 (stale
+// entry) + 1 (goal); per neighbour 2 (in grid, passable) + 1 for a diagonal (corner cut) + 2
+// (closed, cost improvement); per push 2 element-wise ops (g + step, f = g + h) + 4 for the
+// octile heuristic; 1 per cell walked when simplifying.
 PlanResult plan_path(const GridMap&, const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m, const PlannerParams&);
 
 }  // namespace mite::explore

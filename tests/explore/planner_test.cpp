@@ -158,6 +158,20 @@ TEST(Planner, ClearanceKeepsThePathAwayFromAnObstacle) {
   }
 }
 
+TEST(Planner, CountsFollowTheRule) {
+  GridSpec spec;
+  spec.max_m = {0.3, 0.1};  // three cells in a row, planned from the first to the last
+  const GridMap map = make_grid(spec);
+  const PlanResult plan = plan_path(map, cell_centre(map, {0, 0}), cell_centre(map, {2, 0}), {});
+  ASSERT_TRUE(plan.path.found);
+  // Comparisons: 3 end points + 3 passability + 3 pops x 2 + 2 expanded cells x 8 neighbours x 2
+  // + 3 neighbours reached x 2 (closed, improvement) + line of sight 2 + 3 + 3 cells walked; no
+  // sift steps (the heap never holds two entries). Element-wise: 3 heuristics x 4 + 2 pushes x 2.
+  EXPECT_EQ(plan.ops.comparisons, 3 + 3 + 6 + 32 + 6 + 8);
+  EXPECT_EQ(plan.ops.elementwise_ops, 12 + 4);
+  EXPECT_EQ(plan.ops.total_macs(), 0);
+}
+
 TEST(Planner, SameMapSamePath) {
   GridMap map = open_grid();
   for (int row = 5; row < 35; ++row) block(map, 25, row);
