@@ -1,12 +1,15 @@
 #include "autonomy/explore/card_locator.hpp"
 
+#include <algorithm>
+
 namespace mite::explore {
 
 CardFix locate_card(const GroundCamera& camera, const Eigen::Isometry3d& world_from_camera, const PixelBox& box,
                     double card_width_m) {
   CardFix fix;
   const double u = 0.5 * (box.u_min + box.u_max), v = 0.5 * (box.v_min + box.v_max);
-  const double width_px = box.u_max - box.u_min + 1;
+  // A box narrower than one pixel (or inverted) is a card at the resolution limit: one pixel.
+  const double width_px = std::max(1, box.u_max - box.u_min + 1);
   const double depth = camera.fx * card_width_m / width_px;
   const Eigen::Vector3d in_camera{depth * ((u - camera.cx) / camera.fx), depth * ((v - camera.cy) / camera.fy), depth};
   fix.position_m = world_from_camera * in_camera;

@@ -19,7 +19,8 @@ struct CardFix {
   sim::OpCounts ops;
 };
 
-// Depth z = fx * card_width_m / (u_max - u_min + 1); the ray through the box centre
+// Depth z = fx * card_width_m / (u_max - u_min + 1), the width taken as at least one pixel (an
+// inverted box is a card at the resolution limit, not a negative distance); the ray through the box centre
 // ((u_min + u_max) / 2, (v_min + v_max) / 2) scaled to that depth, taken to the world.
 // Counting rule: 15 fp32 MACs (fx * width_m, the ray's 2 scalings by depth, the 9 of the
 // rotation, 3 for the distance) + 14 element-wise ops (box centre 4, width 1, depth's division 1,

@@ -12,6 +12,10 @@ sim::OpCounts mark_seen(GridMap& map, const Eigen::Isometry3d& world_from_camera
   const Eigen::Matrix3d camera_from_world = world_from_camera.linear().transpose();
   const Eigen::Vector3d offset = -(camera_from_world * world_from_camera.translation());
   const Eigen::Vector2d foot = world_from_camera.translation().head<2>();
+  // The camera's own cell never hides anything: a bump marks the cells around the robot blocked,
+  // and the robot must not go blind for standing on one.
+  const Eigen::Vector2i foot_cell{static_cast<int>(std::floor((foot.x() - map.spec.min_m.x()) / map.spec.cell_m)),
+                                  static_cast<int>(std::floor((foot.y() - map.spec.min_m.y()) / map.spec.cell_m))};
   const double range = camera.max_range_m;
   if (!(range > 0)) return ops;
   const auto index = [&](double v, double lo, int n) {
@@ -42,7 +46,7 @@ sim::OpCounts mark_seen(GridMap& map, const Eigen::Isometry3d& world_from_camera
       const bool visible = detail::walk_segment(map, foot, ground, [&](const Eigen::Vector2i& passed) {
         ++ops.comparisons;
         ++ops.elementwise_ops;
-        return !in_grid(map, passed) || map.cells[cell_index(map, passed)] != Cell::blocked;
+        return !in_grid(map, passed) || passed == foot_cell || map.cells[cell_index(map, passed)] != Cell::blocked;
       });
       if (!visible) continue;
       map.seen[cell] = 1;

@@ -19,7 +19,8 @@ struct GroundCamera {
 // A cell is seen when its centre (on the ground, z = 0) is in front of the camera (depth > 0),
 // within max_range_m of the optical centre, projects inside the image (u in [-0.5, width - 0.5),
 // v likewise), and no blocked cell lies on the ground segment from the camera's foot to it
-// (blocked cells are opaque: their height is unknown, so assume they hide what is behind).
+// (blocked cells are opaque: their height is unknown, so assume they hide what is behind), the
+// camera's own cell excepted.
 // Seen cells that were unknown become free; blocked cells are neither seen nor changed.
 // Counting rule: per cell of the box around the camera's foot (half side max_range_m), 1
 // comparison (already seen or blocked cells are skipped); per cell tested, 6 fp32 MACs (rotating

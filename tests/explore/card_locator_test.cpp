@@ -83,5 +83,12 @@ TEST(CardLocator, HalfTheWidthIsTwiceTheDistance) {
   EXPECT_NEAR(a.position_m.x() / a.position_m.z(), b.position_m.x() / b.position_m.z(), 1e-12);
 }
 
+TEST(CardLocator, InvertedBoxIsOnePixelWideNotBehindTheCamera) {
+  const GroundCamera camera = make_camera(128, 128, 64);
+  const CardFix fix = locate_card(camera, Eigen::Isometry3d::Identity(), {70, 60, 68, 61}, 0.12);
+  EXPECT_NEAR(fix.position_m.z(), 64 * 0.12, 1e-12);
+  EXPECT_TRUE(fix.position_m.allFinite());
+}
+
 }  // namespace
 }  // namespace mite::explore

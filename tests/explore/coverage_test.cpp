@@ -109,6 +109,13 @@ TEST(Coverage, BlockedCellsHideWhatIsBehindThem) {
   }
 }
 
+TEST(Coverage, StandingOnABlockedCellDoesNotBlind) {
+  GridMap map = floor_grid();
+  map.cells[cell_index(map, *cell_of(map, {1.02, 2.02}))] = Cell::blocked;  // a bump where it stands
+  mark_seen(map, pose({0, -1, 0}, {0, 0, -1}, {1, 0, 0}, {1.02, 2.02, 0.1}), camera(1.5));
+  EXPECT_TRUE(map.seen[cell_index(map, *cell_of(map, {2.0, 2.02}))]);
+}
+
 TEST(Coverage, SeeingTwiceCountsLessAndChangesNothing) {
   GridMap map = floor_grid();
   const sim::OpCounts first = mark_seen(map, looking_down(2.02, 2.02, 1.0), camera(2.0));
