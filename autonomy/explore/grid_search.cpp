@@ -51,11 +51,12 @@ double octile(const GridMap& map, int a, int b) {
   return map.spec.cell_m * ((hi - lo) + std::numbers::sqrt2 * lo);
 }
 
-// Marks passable the not-blocked cells 8-connected to `seed` through cells that are not blocked
-// (the clearance region the seed stands in).
+// Marks passable the not-blocked cells inside the clearance that are 8-connected to `seed`
+// through such cells: the clearance region the seed stands in (a seed on a blocked cell, a robot
+// on a bump, stands in the region around it).
 void open_region(const GridMap& map, int seed, const std::vector<std::uint8_t>& near, SearchScratch& scratch,
                  sim::OpCounts& ops) {
-  if (seed < 0 || !near[seed]) return;
+  if (seed < 0 || !(near[seed] || map.cells[seed] == Cell::blocked)) return;
   scratch.stack.assign(1, seed);
   scratch.passable[seed] = 1;
   while (!scratch.stack.empty()) {

@@ -143,6 +143,14 @@ TEST(Planner, ClearanceClosesANarrowGapButLetsTheStartLeaveAWall) {
   EXPECT_TRUE(plan_path(map, cell_centre(map, {29, 5}), cell_centre(map, {29, 30}), params).path.found);
 }
 
+TEST(Planner, ARobotOnAnIsolatedBumpCanLeaveItsClearance) {
+  GridMap map = open_grid();
+  block(map, 20, 20);  // the bump it stands on, nothing else near
+  PlannerParams params;
+  params.clearance_m = 0.2;
+  EXPECT_TRUE(plan_path(map, cell_centre(map, {20, 20}), cell_centre(map, {40, 20}), params).path.found);
+}
+
 TEST(Planner, ClearanceKeepsThePathAwayFromAnObstacle) {
   GridMap map = open_grid();
   block(map, 30, 20);
