@@ -35,6 +35,7 @@ add_library(mite_scenarios
   run/run_state.cpp
   run/frame_outputs.cpp
   run/runner.cpp
+  run/run_outputs.cpp
   run/stage_profile.cpp
   tasks/placement_task.cpp
   tasks/numeric_guards.cpp

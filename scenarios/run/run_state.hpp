@@ -2,6 +2,7 @@
 // The dynamic data of one run (MuJoCo's "data"), built from the immutable config by the event
 // loop (run/runner.cpp): the world, each robot's devices, energy account and tasks, and what a
 // task sees of them (TaskHost, a TaskContext).
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -103,6 +104,9 @@ struct RunState {
   std::optional<KittiExport> kitti;         // /outputs/kitti
   std::optional<robots::SharedChannel> channel;  // /base_station/channel/shared
   StageProfile* profile = nullptr;               // --profile: wall time by stage, else null
+  // Sees every IMU sample as it is taken (the Python module keeps them for its user); it must not
+  // touch the run, whose results do not depend on it. Empty in a plain run.
+  std::function<void(const RobotRun&, const robots::ImuSample&)> imu_observer;
 };
 
 // The battery's depletion is an event at the exact nanosecond the current draws empty it;

@@ -16,6 +16,7 @@
 #include "scenarios/run/frame_outputs.hpp"
 #include "scenarios/run/output_dir.hpp"
 #include "scenarios/run/output_files.hpp"
+#include "scenarios/run/run_outputs.hpp"
 #include "scenarios/run/priorities.hpp"
 #include "scenarios/run/run_state.hpp"
 
@@ -23,6 +24,10 @@ namespace mite::scenarios {
 namespace {
 
 double joules(energy::Femtojoules fj) { return energy::joules_from_femtojoules(fj); }
+
+bool has_camera(const ScenarioConfig& config) {
+  return std::any_of(config.robots.begin(), config.robots.end(), [](const RobotConfig& r) { return r.camera.has_value(); });
+}
 
 // The scene as `viewer`'s camera sees it now.
 void compose(RunState& run, const RobotRun& viewer) {
@@ -114,6 +119,7 @@ void observe_imu(RunState& run, RobotRun& robot) {
   const auto& w = sample->angular_rate_rad_s;
   run.trace.record(sample->time, robot.config->name, "imu", {f.x(), f.y(), f.z(), w.x(), w.y(), w.z()});
   for (auto& slot : robot.task_slots) slot.task->on_imu(*sample, run.config->physics.gravity);
+  if (run.imu_observer) run.imu_observer(robot, *sample);
 }
 
 // Runs the robot's frame tasks with or without the label pass, in their configured order.
@@ -222,38 +228,8 @@ RunResult take_snapshot(RunState& run, const SnapshotRequest& request) {
   return result;
 }
 
-// What a task's report may write: files into the run's staging folder, KITTI estimates.
-class RunOutputs final : public TaskOutputs {
- public:
-  RunOutputs(RunState& run, StagedOutputDir& out, std::size_t robot) : run_(run), out_(out), robot_(robot) {}
-  const std::string& robot_name() const override { return run_.robots[robot_].config->name; }
-  void write_file(const std::string& name, const std::string& contents) override {
-    write_file_atomic(out_.staged(name), contents);
-  }
-  std::optional<std::pair<std::string, std::string>> kitti_estimate(const std::string& task,
-                                                                    const navigate::Trajectory& estimate) override {
-    if (!run_.kitti) return std::nullopt;
-    return std::pair{run_.kitti->add_estimate(robot_, task, estimate),
-                     (std::filesystem::path("kitti") / robot_name() / "poses" / "00.txt").string()};
-  }
-
- private:
-  RunState& run_;
-  StagedOutputDir& out_;
-  std::size_t robot_;
-};
-
-}  // namespace
-
-RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  namespace fs = std::filesystem;
-
-  RunState run;
-  run.config = &config;
-  StageProfile profile;
-  if (options.profile) run.profile = &profile;
-  std::optional<StageTimer> setup_timer(std::in_place, run.profile, Stage::setup);
+// The world, the robots and the static scene: what a run and a snapshot both start from.
+void build_world(RunState& run, const ScenarioConfig& config, bool with_scene) {
   run.world = std::make_unique<sim::World>(config.physics);
   for (const auto& o : config.obstacles) run.world->add_obstacle(o);
   run.robots.resize(config.robots.size());
@@ -263,39 +239,63 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
     run.channel.emplace();
     for (auto& robot : run.robots) robot.channel = &*run.channel;
   }
-  bool any_camera = false;
-  for (const auto& r : config.robots) any_camera = any_camera || r.camera.has_value();
-  if (any_camera || options.snapshot) run.static_scene = build_static_scene(config);
+  if (has_camera(config) || with_scene) run.static_scene = build_static_scene(config);
+}
 
-  if (options.snapshot) return take_snapshot(run, *options.snapshot);
+}  // namespace
+
+struct ScenarioRun::Impl {
+  Impl(const ScenarioConfig& config, const RunOptions& options);
+  void advance_until(sim::Time end);
+  RunResult finish();
+
+  const std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();
+  const ScenarioConfig& config;
+  const RunOptions options;
+  RunState run;
+  StageProfile profile;
+  std::optional<StageTimer> setup_timer;
+  std::optional<StagedOutputDir> out;
+  RunResult result;
+  std::string failure;
+  bool interrupted = false;
+  bool broken = false;    // a failure or interruption was thrown: the run cannot go on
+  bool finished = false;  // finish() ran
+  std::int64_t steps = 0;
+};
+
+ScenarioRun::Impl::Impl(const ScenarioConfig& scenario, const RunOptions& run_options) : config(scenario), options(run_options) {
+  namespace fs = std::filesystem;
+  if (options.snapshot) throw std::logic_error("ScenarioRun: a snapshot is run_scenario's");
+  run.config = &config;
+  if (options.profile) run.profile = &profile;
+  setup_timer.emplace(run.profile, Stage::setup);
+  build_world(run, config, /*with_scene=*/false);
+  const bool any_camera = has_camera(config);
 
   // Every output goes into a staging folder, swapped into the output folder only when the run
   // succeeded (scenarios/run/output_dir.hpp); on any failure or interruption `out` removes it.
-  StagedOutputDir out(options.out_dir);
+  out.emplace(options.out_dir);
   if (config.outputs.frames > 0 && any_camera) {
-    run.frames_dir = out.staged("frames");
+    run.frames_dir = out->staged("frames");
     for (const auto& r : config.robots)
       if (r.camera) fs::create_directories(fs::path(run.frames_dir) / r.name);
   }
   if (config.outputs.kitti && any_camera) {
-    run.kitti.emplace(out.staging());
+    run.kitti.emplace(out->staging());
     for (std::size_t i = 0; i < config.robots.size(); ++i)
       if (config.robots[i].camera) run.kitti->add_camera(i, config.robots[i].name, config.robots[i].camera->config.camera.intrinsics);
   }
-  RunResult result;
   result.report_path = (fs::path(options.out_dir) / "report.json").string();
   if (options.write_trace) {
     result.trace_path = (fs::path(options.out_dir) / "trace.jsonl").string();
-    run.trace.write_jsonl(out.staged("trace.jsonl"));
+    run.trace.write_jsonl(out->staged("trace.jsonl"));
   }
   for (auto& robot : run.robots) {
-    robot.energy_csv.emplace(out.staged("energy_" + robot.config->name + ".csv"), std::size_t{16} << 10);
+    robot.energy_csv.emplace(out->staged("energy_" + robot.config->name + ".csv"), std::size_t{16} << 10);
     robot.energy_csv->write(energy::energy_csv_header());
   }
 
-  std::string failure;
-  bool interrupted = false;
-  std::int64_t steps = 0;
   run.scheduler.every(config.physics.dt, config.physics.dt, [&] {
     if (options.interrupt && options.interrupt->load(std::memory_order_relaxed)) {
       interrupted = true;
@@ -324,17 +324,22 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
     if (robot.config->camera) {
       RobotRun* r = &robot;
       robot.task_processes.push_back(run.scheduler.every(robot.config->camera->period, robot.config->camera->phase,
-                                                         [&run, r] { expose_camera(run, *r); }, kPriorityCamera));
+                                                         [this, r] { expose_camera(run, *r); }, kPriorityCamera));
     }
   }
+}
 
-  // A guard inside an event (a non-finite VO pose or network output) throws SimulationFailure; a
-  // robot model or the energy books meeting a non-finite value throw sim::NumericDivergence, and
-  // a total beyond what int64 can hold std::overflow_error. Either way the run stops there and
-  // fails like physics divergence.
+// A guard inside an event (a non-finite VO pose or network output) throws SimulationFailure; a
+// robot model or the energy books meeting a non-finite value throw sim::NumericDivergence, and
+// a total beyond what int64 can hold std::overflow_error. Either way the run stops there and
+// fails like physics divergence.
+void ScenarioRun::Impl::advance_until(sim::Time end) {
+  if (broken) throw std::logic_error("the run failed or was interrupted: it cannot go on");
+  if (finished) throw std::logic_error("the run has finished");
   setup_timer.reset();
+  broken = true;  // until the events ran without a throw
   try {
-    run.scheduler.run_until(config.duration);
+    run.scheduler.run_until(std::min(end, config.duration));
   } catch (const SimulationFailure& e) {
     failure = e.what();
   } catch (const sim::PhysicsDivergence& e) {  // from a robot model's own step: names body and time
@@ -346,6 +351,12 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   }
   if (interrupted) throw Interrupted("interrupted at t = " + std::to_string(sim::to_seconds(run.scheduler.now())) + " s; nothing written");
   if (!failure.empty()) throw SimulationFailure(failure);
+  broken = false;
+}
+
+RunResult ScenarioRun::Impl::finish() {
+  advance_until(config.duration);
+  finished = true;
   const sim::Time end = run.scheduler.now();
   for (auto& robot : run.robots) {
     robot.account->advance(end);
@@ -358,7 +369,7 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   nlohmann::json robots = nlohmann::json::array();
   for (std::size_t i = 0; i < run.robots.size(); ++i) {
-    RunOutputs outputs(run, out, i);
+    RunOutputs outputs(run, *out, i);
     robots.push_back(robot_json(run, i, outputs));
   }
   result.report = run_report(run, std::move(robots), end, wall_s);
@@ -369,13 +380,31 @@ RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) 
   for (RobotRun& robot : run.robots) robot.energy_csv->flush();
   run.trace.close();
   if (run.kitti) run.kitti->finish();
-  write_file_atomic(out.staged("report.json"), result.report.dump(2) + "\n");
-  if (options.before_commit) options.before_commit(out.staging());
+  write_file_atomic(out->staged("report.json"), result.report.dump(2) + "\n");
+  if (options.before_commit) options.before_commit(out->staging());
   // A signal that came after the last event still means: nothing written.
   if (options.interrupt && options.interrupt->load())
     throw Interrupted("interrupted at t = " + std::to_string(sim::to_seconds(end)) + " s, while writing the outputs; nothing written");
-  out.commit();
-  return result;
+  out->commit();
+  return std::move(result);
+}
+
+ScenarioRun::ScenarioRun(const ScenarioConfig& config, const RunOptions& options) : impl_(std::make_unique<Impl>(config, options)) {}
+ScenarioRun::~ScenarioRun() = default;
+void ScenarioRun::advance_until(sim::Time end) { impl_->advance_until(end); }
+sim::Time ScenarioRun::now() const { return impl_->run.scheduler.now(); }
+RunState& ScenarioRun::state() { return impl_->run; }
+RunResult ScenarioRun::finish() { return impl_->finish(); }
+
+RunResult run_scenario(const ScenarioConfig& config, const RunOptions& options) {
+  if (options.snapshot) {
+    RunState run;
+    run.config = &config;
+    build_world(run, config, /*with_scene=*/true);
+    return take_snapshot(run, *options.snapshot);
+  }
+  ScenarioRun run(config, options);
+  return run.finish();
 }
 
 }  // namespace mite::scenarios

@@ -4,6 +4,7 @@
 // returns the report. The config is never modified; all run state lives in the runner.
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 #include <stdexcept>
@@ -58,6 +59,34 @@ struct RunResult {
   std::string report_path;
   std::string trace_path;  // empty without a trace
   std::vector<std::string> snapshot_files;  // the PNGs a snapshot wrote
+};
+
+struct RunState;
+
+// A run that can be advanced in steps (the Python module's Simulation): the constructor builds
+// the world, robots, outputs and processes; advance_until runs every event up to a time;
+// finish books the energy, builds the report and writes the outputs. Advancing to the end in
+// one call or in many gives the same events in the same order, so the same bits.
+class ScenarioRun {
+ public:
+  // `config` must outlive the run. options.snapshot must be unset (run_scenario takes it).
+  ScenarioRun(const ScenarioConfig& config, const RunOptions& options);
+  ~ScenarioRun();
+  ScenarioRun(const ScenarioRun&) = delete;
+  ScenarioRun& operator=(const ScenarioRun&) = delete;
+
+  // Runs every event with time <= end (at most the scenario's duration). Throws
+  // SimulationFailure or Interrupted; after a throw the run cannot go on.
+  void advance_until(sim::Time end);
+  sim::Time now() const;
+  // The run's state, for observers (the Python module): read it between advance_until calls.
+  RunState& state();
+  // Runs to the scenario's duration if not there yet, then books, reports and writes. Once.
+  RunResult finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // Runs `config` to completion. Throws SimulationFailure, Interrupted, or std::runtime_error
