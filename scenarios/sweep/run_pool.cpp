@@ -24,7 +24,14 @@ struct sigaction g_saved_int, g_saved_term, g_saved_hup, g_saved_chld;
 
 }  // namespace
 
+namespace {
+std::string g_self_executable;  // empty: /proc/self/exe
+}  // namespace
+
+void set_self_executable(std::string path) { g_self_executable = std::move(path); }
+
 std::string self_executable() {
+  if (!g_self_executable.empty()) return g_self_executable;
   char buf[PATH_MAX];
   const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
   if (n <= 0) throw std::runtime_error(std::string("cannot find this program's path (/proc/self/exe): ") + std::strerror(errno));

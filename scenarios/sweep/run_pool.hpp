@@ -45,7 +45,9 @@ class ChildProcesses {
   std::map<int, std::size_t> children_;  // pid -> tag
 };
 
-// This binary, for re-executing itself (/proc/self/exe).
+// This binary, for re-executing itself (/proc/self/exe), or the program set_self_executable
+// named: the Python module's process is python, so it names the mite binary its sweeps run.
 std::string self_executable();
+void set_self_executable(std::string path);
 
 }  // namespace mite::scenarios
