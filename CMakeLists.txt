@@ -12,6 +12,19 @@ endif()
 option(MITE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MITE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MITE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The `mite` Python module (python/): not under the sanitizers, whose runtime a Python process
+# would have to preload.
+if(MITE_SANITIZE)
+  set(mite_python_default OFF)
+else()
+  set(mite_python_default ON)
+endif()
+option(MITE_BUILD_PYTHON "Build the mite Python module (pybind11) and its pytest suite" ${mite_python_default})
+# The Python module is a shared object that links mite's static libraries, so they are compiled
+# as position-independent code (the default PIE code cannot go into a shared object).
+if(MITE_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # Determinism: no fused multiply-add contraction, no fast-math, on every target.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
@@ -100,4 +113,8 @@ endif()
 if(MITE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+# After the tests: its pytest suite is registered with ctest when MITE_BUILD_TESTS is on.
+if(MITE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -18,6 +18,9 @@ packages=(
   clang libclang-rt-14-dev # tests/fuzz libFuzzer builds (docs/RELIABILITY.md); g++ builds everything else
   chromium              # tests/sweep: report.html and summary.html opened headless
   libopenmpi-dev openmpi-bin # mite sweep across MPI ranks (MITE_WITH_MPI)
+  pybind11-dev python3-dev # python/: the mite Python module (docs/PYTHON.md)
+  python3-numpy python3-pytest # its frames as arrays; its tests under ctest
+  python3-matplotlib python3-pil # python/examples (plots, contact sheets); PNGs read back in its tests
 )
 
 missing=()
