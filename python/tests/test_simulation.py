@@ -1,6 +1,7 @@
 """mite.Simulation: stepping gives mite run's bits; what a robot shows is what mite shows."""
 import math
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -104,19 +105,36 @@ def test_bad_steps_raise_value_error_and_leave_the_run_alone():
 
 
 def test_stepping_releases_the_gil():
+    # A thread notes the time as it spins. Holding the GIL, a step would let it run only before
+    # and after the call, never in the middle of it.
     sim = mite.Simulation(example("explore_swarm"))
-    started, stop, count = threading.Event(), threading.Event(), [0]
+    stop, times = threading.Event(), []
 
     def spin():
-        started.wait()
         while not stop.is_set():
-            count[0] += 1
+            times.append(time.monotonic())
+            for _ in range(1000):
+                pass
 
     thread = threading.Thread(target=spin)
     thread.start()
-    started.set()
-    sim.run_until(1.0)
-    seen = count[0]  # read at once: without the GIL released the thread could not have run
+    start = time.monotonic()
+    sim.run_until(3.0)
+    end = time.monotonic()
     stop.set()
     thread.join()
-    assert seen > 100
+    assert end - start > 0.2, "the step was too short to tell"
+    assert any(start + 0.05 < t < end - 0.05 for t in times)
+
+
+def test_divergence_raises_simulation_failure_and_writes_nothing(tmp_path):
+    diverge = {"/physics/max_speed_m_s": 0.5}  # tumble's boxes fall faster (tests/scenarios/cli_test.cpp)
+    with pytest.raises(mite.SimulationFailure, match="physics diverged: body '"):
+        mite.run(example("tumble"), set=diverge, out=tmp_path / "run")
+    assert not (tmp_path / "run" / "report.json").exists()
+    sim = mite.Simulation(example("tumble"), set=diverge, out=tmp_path / "sim")
+    with pytest.raises(mite.SimulationFailure):
+        while not sim.done:
+            sim.step(0.1)
+    with pytest.raises(RuntimeError, match="cannot go on"):
+        sim.step(0.1)
