@@ -3,7 +3,9 @@ python/CMakeLists.txt), and helpers that run the CLI to compare with."""
 import json
 import os
 import pathlib
+import re
 import subprocess
+import tempfile
 
 import pytest
 
@@ -16,8 +18,17 @@ def example(name):
     return EXAMPLES / (name + ".json")
 
 
+RELEASE = os.environ.get("MITE_BUILD_TYPE", "Release") == "Release"
+
+
 def golden_hash(name):
-    return (SOURCE_DIR / "tests" / "golden" / (name + ".trace_hash")).read_text().strip()
+    """The example's trace hash: tests/golden's in a Release build (the build it refers to, as in
+    tests/scenarios/golden_test.cpp), else what this build's `mite run` gives."""
+    if RELEASE:
+        return (SOURCE_DIR / "tests" / "golden" / (name + ".trace_hash")).read_text().strip()
+    with tempfile.TemporaryDirectory(prefix="mite-golden-") as scratch:
+        _, out, _ = cli("run", example(name), "--out", pathlib.Path(scratch) / "out", "--quiet")
+    return re.search(r"trace hash ([0-9a-f]{16})", out).group(1)
 
 
 def cli(*args, check=True):

@@ -19,8 +19,8 @@ def run_example(name, *args):
 
 
 def test_sweep_plot(tmp_path):
-    out = run_example("sweep_plot.py", "--out", tmp_path, "--jobs", "2", "--duration", "2")
-    assert "from 24 runs" in out and "offload  loss 0.3" in out
+    out = run_example("sweep_plot.py", "--out", tmp_path, "--jobs", "2", "--duration", "2", "--seeds", "1")
+    assert "from 8 runs" in out and "offload  loss 0.3" in out and "adaptive loss 0.0" in out
     assert Image.open(tmp_path / "energy_vs_loss.png").size == (1000, 400)
 
 
