@@ -191,21 +191,51 @@ std::string ObjectReader::required_choice(const std::string& key, const std::vec
   return choice(key, allowed.front(), allowed);
 }
 
-Eigen::Vector3d ObjectReader::vector3(const std::string& key, const Eigen::Vector3d& fallback, Range range) {
-  const Json* v = lookup(key);
+namespace {
+
+// An array of N numbers in `range` at `path` (a problem per element that is not one).
+template <int N>
+Eigen::Matrix<double, N, 1> fixed_vector(const Json* v, const std::string& path, const Eigen::Matrix<double, N, 1>& fallback,
+                                         Range range, Problems& problems) {
   if (!v) return fallback;
-  if (!v->is_array() || v->size() != 3) {
-    problems_.add(child_path(key), "expected an array of 3 numbers, got " + describe_value(*v));
+  if (!v->is_array() || v->size() != N) {
+    problems.add(path, "expected an array of " + std::to_string(N) + " numbers, got " + describe_value(*v));
     return fallback;
   }
-  Eigen::Vector3d out = fallback;
-  for (std::size_t i = 0; i < 3; ++i) {
+  Eigen::Matrix<double, N, 1> out = fallback;
+  for (std::size_t i = 0; i < N; ++i) {
     const Json& e = (*v)[i];
     if (!e.is_number() || !range.contains(e.get<double>())) {
-      problems_.add(child_path(key) + "/" + std::to_string(i), "expected " + range.describe(false) + ", got " + describe_value(e));
+      problems.add(path + "/" + std::to_string(i), "expected " + range.describe(false) + ", got " + describe_value(e));
       continue;
     }
     out[static_cast<Eigen::Index>(i)] = e.get<double>();
+  }
+  return out;
+}
+
+}  // namespace
+
+Eigen::Vector3d ObjectReader::vector3(const std::string& key, const Eigen::Vector3d& fallback, Range range) {
+  return fixed_vector<3>(lookup(key), child_path(key), fallback, range, problems_);
+}
+
+Eigen::Vector2d ObjectReader::vector2(const std::string& key, const Eigen::Vector2d& fallback, Range range) {
+  return fixed_vector<2>(lookup(key), child_path(key), fallback, range, problems_);
+}
+
+std::vector<std::string> ObjectReader::strings(const std::string& key, const std::vector<std::string>& fallback,
+                                               std::size_t max_items) {
+  const Json* v = lookup(key);
+  if (!v) return fallback;
+  if (!v->is_array() || v->size() > max_items) {
+    problems_.add(child_path(key), "expected an array of at most " + std::to_string(max_items) + " strings, got " + describe_value(*v));
+    return fallback;
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    if ((*v)[i].is_string()) out.push_back((*v)[i].get<std::string>());
+    else problems_.add(child_path(key) + "/" + std::to_string(i), "expected a string, got " + describe_value((*v)[i]));
   }
   return out;
 }

@@ -80,6 +80,9 @@ class ObjectReader {
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
   std::string required_choice(const std::string& key, const std::vector<std::string>& allowed);
   Eigen::Vector3d vector3(const std::string& key, const Eigen::Vector3d& fallback, Range range = Range::any());
+  Eigen::Vector2d vector2(const std::string& key, const Eigen::Vector2d& fallback, Range range = Range::any());
+  // An array of at most `max_items` strings (absent -> `fallback`).
+  std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& fallback, std::size_t max_items);
 
   // A child object (absent -> a reader that gives defaults). Wrong type -> a problem.
   ObjectReader object(const std::string& key);

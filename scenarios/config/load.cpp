@@ -218,12 +218,13 @@ ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& proble
     robot.radio = read_radio(r.object("radio"), problems);
     robot.imu = read_imu(r.object("imu"), robot.kind == "walker" || robot.kind == "quadrotor", problems);
     robot.camera = read_camera(r.object("camera"), devices.camera, problems);
-    robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, files, classifiers, problems);
+    robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, files, classifiers, c, problems);
     for (std::size_t t = 0; t < robot.tasks.size(); ++t)
       if (robot.tasks[t].visual_odometry && robot.tasks[t].visual_odometry->scale_source == ScaleSource::imu && !robot.imu)
         problems.add(r.path() + "/tasks/" + std::to_string(t) + "/scale_source",
                      "\"imu\" needs the robot's IMU, and this robot has none (set " + r.path() + "/imu/enabled to true)");
     r.finish();
+    link_tasks(robot, r.path(), problems);
     c.robots.push_back(robot);
   }
   for (std::size_t i = 0; i < c.robots.size(); ++i)

@@ -14,10 +14,10 @@ energy::PlacementPolicy policy_of(const std::string& name) {
 }  // namespace
 
 std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<CameraSetup>& camera, InputFiles& files,
-                                   LoadedClassifiers& loaded, Problems& problems) {
+                                   LoadedClassifiers& loaded, const ScenarioConfig& scenario, Problems& problems) {
   std::vector<std::string> kind_names;
   for (const TaskKind& kind : task_kinds()) kind_names.push_back(kind.name);
-  TaskReadContext context{camera, files, loaded, problems};
+  TaskReadContext context{scenario, camera, files, loaded, problems};
   std::vector<TaskConfig> out;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     ObjectReader t = tasks.object(i);
@@ -45,6 +45,12 @@ std::vector<TaskConfig> read_tasks(ArrayReader tasks, const std::optional<Camera
     out.push_back(c);
   }
   return out;
+}
+
+void link_tasks(RobotConfig& robot, const std::string& robot_path, Problems& problems) {
+  for (std::size_t t = 0; t < robot.tasks.size(); ++t)
+    if (const TaskKind& kind = task_kind(robot.tasks[t].kind); kind.link)
+      kind.link(robot.tasks[t], robot, robot_path + "/tasks/" + std::to_string(t), problems);
 }
 
 VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<CameraSetup>& camera, InputFiles& files,

@@ -1,7 +1,9 @@
 #include "scenarios/run/run_state.hpp"
 
 #include <algorithm>
+#include <limits>
 
+#include "energy/units.hpp"
 #include "render/coverage_bound.hpp"
 #include "scenarios/run/priorities.hpp"
 
@@ -44,6 +46,39 @@ energy::Placement TaskHost::invoke(const energy::TaskWork& work, PlacementTask::
 
 void TaskHost::record(std::string_view kind, std::initializer_list<double> values) {
   run_.trace.record(run_.scheduler.now(), source_, kind, values);
+}
+
+void TaskHost::deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) {
+  for (auto& slot : robot_.task_slots) slot.task->on_pose(*slot.host, measured_at, world_from_body);
+}
+
+void TaskHost::deliver_answer(const ClassAnswer& answer) {
+  for (auto& slot : robot_.task_slots) slot.task->on_answer(*slot.host, answer);
+}
+
+void TaskHost::set_feedback(const estimate::EstimatedState& state) { robot_.model->set_feedback(state); }
+void TaskHost::command(const MotionCommand& command) { robot_.model->command(command); }
+std::int64_t TaskHost::bumps() const { return robot_.model->bumps(); }
+
+double TaskHost::battery_left_j() const {
+  if (!robot_.account->has_battery()) return std::numeric_limits<double>::infinity();
+  robot_.account->advance(run_.scheduler.now());
+  return energy::joules_from_femtojoules(robot_.account->remaining());
+}
+
+std::vector<double> TaskHost::energy_spent_by_category_j() const {
+  robot_.account->advance(run_.scheduler.now());
+  std::vector<double> out;
+  for (auto c : energy::kAllCategories) out.push_back(energy::joules_from_femtojoules(robot_.account->ledger().category_total(c)));
+  return out;
+}
+
+std::optional<sim::Time> TaskHost::depleted_at() const { return robot_.account->depleted_at(); }
+
+void TaskHost::done() {
+  if (done_ || !robot_.task_slots[index_].kind->ends_run) return;
+  done_ = true;
+  if (--run_.tasks_to_finish == 0) run_.scheduler.stop();
 }
 
 }  // namespace mite::scenarios

@@ -45,12 +45,22 @@ class TaskHost final : public TaskContext {
   const render::LabelImage& labels() const override;
   energy::Placement invoke(const energy::TaskWork& work, PlacementTask::ResultCallback on_result) override;
   void record(std::string_view kind, std::initializer_list<double> values) override;
+  void deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) override;
+  void deliver_answer(const ClassAnswer& answer) override;
+  void set_feedback(const estimate::EstimatedState& state) override;
+  void command(const MotionCommand& command) override;
+  std::int64_t bumps() const override;
+  double battery_left_j() const override;
+  std::vector<double> energy_spent_by_category_j() const override;
+  std::optional<sim::Time> depleted_at() const override;
+  void done() override;
 
  private:
   RunState& run_;
   RobotRun& robot_;
   std::size_t index_;   // of its PlacementTask in RobotRun::tasks
   std::string source_;  // ROBOT/TASK, its records' source in the trace
+  bool done_ = false;
 };
 
 // One of a robot's tasks: its kind, its state, and its view of the run.
@@ -103,6 +113,9 @@ struct RunState {
   std::optional<KittiExport> kitti;         // /outputs/kitti
   std::optional<robots::SharedChannel> channel;  // /base_station/channel/shared
   StageProfile* profile = nullptr;               // --profile: wall time by stage, else null
+  // Tasks of kinds that end the run (TaskKind::ends_run) not done yet; the run stops at the
+  // event that brings it to 0.
+  std::int64_t tasks_to_finish = 0;
 };
 
 // The battery's depletion is an event at the exact nanosecond the current draws empty it;

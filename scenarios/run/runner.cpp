@@ -65,6 +65,7 @@ void on_depleted(RunState& run, RobotRun& robot, sim::Time at) {
   run.trace.record(at, robot.config->name, "depleted", {sim::to_seconds(at)});
   for (auto id : robot.task_processes) run.scheduler.stop_process(id);
   for (auto& task : robot.tasks) task.cancel_pending(run.scheduler);
+  for (auto& slot : robot.task_slots) slot.host->done();  // a mission ends at depletion
 }
 
 // Every task gets its kind's run state and its view of the run; periodic ones get a process,
@@ -77,6 +78,7 @@ void start_tasks(RunState& run, RobotRun& robot) {
   for (std::size_t i = 0; i < configs.size(); ++i) {
     const TaskKind& kind = task_kind(configs[i].kind);
     robot.task_slots.push_back(TaskSlot{&kind, kind.make(configs[i]), std::make_unique<TaskHost>(run, robot, i)});
+    run.tasks_to_finish += kind.ends_run;
   }
   for (std::size_t i = 0; i < configs.size(); ++i) {
     TaskSlot* slot = &robot.task_slots[i];
@@ -113,7 +115,7 @@ void observe_imu(RunState& run, RobotRun& robot) {
   const auto& f = sample->specific_force_m_s2;
   const auto& w = sample->angular_rate_rad_s;
   run.trace.record(sample->time, robot.config->name, "imu", {f.x(), f.y(), f.z(), w.x(), w.y(), w.z()});
-  for (auto& slot : robot.task_slots) slot.task->on_imu(*sample, run.config->physics.gravity);
+  for (auto& slot : robot.task_slots) slot.task->on_imu(*slot.host, *sample, run.config->physics.gravity);
 }
 
 // Runs the robot's frame tasks with or without the label pass, in their configured order.

@@ -2,7 +2,8 @@
 // through a trained network (autonomy/classify); the label pass says which card it is, so each
 // answer is scored against the truth when it is delivered. Counting rule: classifier_work, the
 // network's MACs by precision and element-wise ops (plus the resampling adds); the crop goes
-// up, a label comes back.
+// up, a label comes back. A delivered answer (class, probability, the card's pixel box in the
+// frame) is handed to the robot's other tasks (a mission's search); the true class never is.
 #include <algorithm>
 
 #include "autonomy/classify/datasets.hpp"
@@ -66,12 +67,20 @@ class ClassifyTask : public Task {
     work.input_bits = static_cast<std::int64_t>(crop.width) * crop.height * 8;  // the crop goes up
     work.output_bits = 8;                                                        // a label comes back
     const std::int64_t label = answer.label;
+    const ClassAnswer handed{context.now(), static_cast<int>(label),
+                             label >= 0 && static_cast<std::size_t>(label) < answer.probabilities.size()
+                                 ? static_cast<double>(answer.probabilities[static_cast<std::size_t>(label)]) : 0.0,
+                             x0, y0, x1, y1};
     TaskContext* on = &context;
-    context.invoke(work, [this, on, label, truth](energy::Placement where, sim::Time latency, bool delivered) {
+    context.invoke(work, [this, on, label, truth, handed](energy::Placement where, sim::Time latency, bool delivered) {
       on->record(delivered ? "class" : "lost", {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency),
                                                 static_cast<double>(label), static_cast<double>(truth)});
-      if (delivered) score_answer(label, truth);
-      else ++lost_;
+      if (!delivered) {
+        ++lost_;
+        return;
+      }
+      score_answer(label, truth);
+      on->deliver_answer(handed);
     });
   }
 

@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "autonomy/estimate/state_estimator.hpp"
 #include "autonomy/navigate/trajectory.hpp"
 #include "energy/usage.hpp"
 #include "render/image.hpp"
@@ -24,12 +25,23 @@
 #include "scenarios/config/config.hpp"
 #include "scenarios/config/json_reader.hpp"
 #include "scenarios/config/read_cards.hpp"
+#include "scenarios/run/robot_model.hpp"
 #include "scenarios/run/stage_profile.hpp"
 #include "scenarios/tasks/placement_task.hpp"
 
 namespace mite::scenarios {
 
 class InputFiles;
+
+// A classifier's answer as the robot receives it (the classify task hands it to the robot's other
+// tasks when the placement delivers it): the frame's time, the class, its probability and where
+// the card was in that frame (inclusive pixel box). Never the true class.
+struct ClassAnswer {
+  sim::Time frame_time = 0;
+  int class_id = -1;
+  double confidence = 0;
+  int u_min = 0, v_min = 0, u_max = 0, v_max = 0;
+};
 
 // What a task may see and do while it runs. One per task, alive for the whole run, so a result
 // callback may keep it.
@@ -55,6 +67,25 @@ class TaskContext {
   virtual energy::Placement invoke(const energy::TaskWork& work, PlacementTask::ResultCallback on_result) = 0;
   // A trace record from ROBOT/TASK at the current time.
   virtual void record(std::string_view kind, std::initializer_list<double> values) = 0;
+
+  // The closed loop (docs/MISSION.md). A result that arrived, handed to the robot's other tasks
+  // (Task::on_pose, Task::on_answer): a pose of the body measured at `measured_at` (world from
+  // body), a classifier's answer.
+  virtual void deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) = 0;
+  virtual void deliver_answer(const ClassAnswer& answer) = 0;
+  // The state the robot's controllers act on from now on, and where they steer it to.
+  virtual void set_feedback(const estimate::EstimatedState& state) = 0;
+  virtual void command(const MotionCommand& command) = 0;
+  // Contacts with obstacles the robot's body reported so far.
+  virtual std::int64_t bumps() const = 0;
+  // What the robot's ledger says now: the energy left in its battery (infinity without one), and
+  // what it spent so far, in total and by category (energy::kAllCategories' order).
+  virtual double battery_left_j() const = 0;
+  virtual std::vector<double> energy_spent_by_category_j() const = 0;
+  virtual std::optional<sim::Time> depleted_at() const = 0;
+  // This task is done (a mission ended): the run ends when every task of a kind that
+  // `ends_run` said so.
+  virtual void done() = 0;
 };
 
 // What a task's report rows may write beside report.json.
@@ -80,13 +111,17 @@ class Task {
   // The pass is made when any of the robot's tasks wants it, before they run.
   virtual bool wants_labels(const TaskContext&) const { return false; }
   // Every IMU sample the robot's IMU takes (after the physics step that made it).
-  virtual void on_imu(const robots::ImuSample&, const Eigen::Vector3d& /*gravity_m_s2*/) {}
+  virtual void on_imu(TaskContext&, const robots::ImuSample&, const Eigen::Vector3d& /*gravity_m_s2*/) {}
+  // Another task of the robot delivered a result (TaskContext::deliver_pose, deliver_answer).
+  virtual void on_pose(TaskContext&, sim::Time /*measured_at*/, const Eigen::Isometry3d& /*world_from_body*/) {}
+  virtual void on_answer(TaskContext&, const ClassAnswer&) {}
   // Its row in report.json's robots[].SECTION (TaskKind::report_section); null for none.
   virtual nlohmann::json report(TaskOutputs&) const { return nullptr; }
 };
 
 // What reading a task's own keys may use.
 struct TaskReadContext {
+  const ScenarioConfig& scenario;            // read so far: the world (obstacles, cards), not the robots
   const std::optional<CameraSetup>& camera;  // the robot's camera, if any
   InputFiles& files;                         // resolves and records the files a key names
   LoadedClassifiers& classifiers;            // classifier weights read so far (read_cards.hpp)
@@ -109,6 +144,11 @@ struct TaskKind {
   // periodic kinds, period_s and phase_s are read by config/read_tasks.cpp).
   std::function<void(ObjectReader& task, TaskReadContext& context, TaskConfig& config)> read;
   std::function<std::unique_ptr<Task>(const TaskConfig& config)> make;
+  // Checks the task against its robot once all of the robot's keys are read (the robot's other
+  // tasks and devices); `path` is the task's JSON pointer. Optional.
+  std::function<void(TaskConfig& config, const RobotConfig& robot, const std::string& path, Problems& problems)> link;
+  // The run ends early when every task of such kinds called TaskContext::done().
+  bool ends_run = false;
 };
 
 // TaskKind::make for a Task constructed from its config.

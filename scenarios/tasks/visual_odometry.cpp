@@ -1,6 +1,7 @@
 // The visual_odometry task: monocular VO (autonomy/navigate) on every camera frame, its scale
 // from the camera's true motion or from the robot's IMU, each pose delivered through the
-// placement machinery. Counting rule: navigate::VoStepWork::ops() plus the inertial
+// placement machinery and, when it arrives, handed to the robot's other tasks as the body's
+// world pose at the frame's time (the robot's state estimator). Counting rule: navigate::VoStepWork::ops() plus the inertial
 // dead reckoning's MACs per IMU sample; the frame goes up, a 3x4 float pose comes back.
 #include <algorithm>
 #include <optional>
@@ -72,12 +73,16 @@ class VisualOdometryTask : public Task {
       const Eigen::Vector3d p = pose.translation();
       on->record(delivered ? "pose" : "lost",
                  {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), p.x(), p.y(), p.z()});
-      if (delivered) set_delivered_pose(index, pose);
-      else ++poses_lost_;
+      if (!delivered) {
+        ++poses_lost_;
+        return;
+      }
+      set_delivered_pose(index, pose);
+      on->deliver_pose(times_[index], world_from_body(pose, on->camera_mount()));
     });
   }
 
-  void on_imu(const robots::ImuSample& sample, const Eigen::Vector3d& gravity) override {
+  void on_imu(TaskContext&, const robots::ImuSample& sample, const Eigen::Vector3d& gravity) override {
     if (inertial_)
       navigate::propagate(*inertial_, navigate::InertialSample{sample.time, sample.specific_force_m_s2, sample.angular_rate_rad_s},
                           gravity);
@@ -113,6 +118,15 @@ class VisualOdometryTask : public Task {
   }
 
  private:
+  // VO's pose (the camera's optical frame in the first frame's) as the body's pose in the world:
+  // the first frame's camera pose is where the robot started (its known start pose and mount).
+  Eigen::Isometry3d world_from_body(const navigate::Pose& pose, const robots::CameraMount& mount) const {
+    const Eigen::Isometry3d world_from_optical = first_world_from_optical_ * pose;
+    const Eigen::Isometry3d camera_from_optical(render::body_from_optical());
+    const Eigen::Isometry3d body_from_camera = robots::world_from_camera(sim::Pose{}, mount);
+    return world_from_optical * camera_from_optical.inverse() * body_from_camera.inverse();
+  }
+
   // Frame `frame`'s pose has arrived: it is the estimate for that frame and for the frames after
   // it up to the next one whose pose had already arrived (results can overtake each other when
   // one needed retransmissions).
