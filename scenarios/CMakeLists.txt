@@ -6,7 +6,7 @@
 
 # The task kinds, one file each (docs/TASKS.md "Adding a task kind"): tasks/KIND.cpp defines
 # task_kind_KIND(). This list is their registration, in the order a scenario's "kind" lists them.
-set(MITE_TASK_KINDS workload visual_odometry classify)
+set(MITE_TASK_KINDS workload visual_odometry classify mission)
 
 set(task_kinds_inc "")
 set(task_kind_sources "")
@@ -40,6 +40,9 @@ add_library(mite_scenarios
   tasks/numeric_guards.cpp
   tasks/vo_metrics.cpp
   tasks/task_kinds.cpp
+  tasks/mission_config.cpp
+  tasks/mission_geometry.cpp
+  tasks/mission_report.cpp
   ${task_kind_sources}
   report/report_json.cpp
   report/training_view.cpp
@@ -54,7 +57,7 @@ add_library(mite_scenarios
   cli/stop_signals.cpp
 )
 target_include_directories(mite_scenarios PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(mite_scenarios PUBLIC mite_world mite_energy mite_robots mite_render mite_navigate mite_classify nlohmann_json::nlohmann_json CLI11::CLI11 ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
+target_link_libraries(mite_scenarios PUBLIC mite_world mite_energy mite_robots mite_render mite_navigate mite_classify mite_explore mite_estimate nlohmann_json::nlohmann_json CLI11::CLI11 ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
 
 # The CLI (cli/): main.cpp, cli.cpp and the scenario commands, over mite_scenarios and the
 # command modules.

@@ -14,7 +14,7 @@ using mite::testing::run_process;
 using nlohmann::json;
 
 TEST(Explore, AShortenedMissionReportsConsistentSections) {
-  for (const char* scenario : {"explore.json", "explore_offload.json", "explore_quadrotor.json"}) {
+  for (const char* scenario : {"explore_scripted.json", "explore_offload.json", "explore_quadrotor.json"}) {
     const std::string out = mite::testing::make_temp_dir("explore") + "/out";
     const auto r = run_process({MITE_BINARY, "run", std::string(MITE_SOURCE_DIR) + "/scenarios/examples/" + scenario, "--out", out,
                                 "--set", "/duration_s=3"});
@@ -80,7 +80,7 @@ TEST(Explore, AShortenedMissionReportsConsistentSections) {
 }
 
 TEST(Explore, ProfileTimesEachStageWithoutChangingTheRun) {
-  const std::string scenario = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/explore.json";
+  const std::string scenario = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/explore_scripted.json";
   auto run = [&](bool profile) {
     const std::string out = mite::testing::make_temp_dir("explore_profile") + "/out";
     std::vector<std::string> argv = {MITE_BINARY, "run", scenario, "--out", out, "--set", "/duration_s=2"};

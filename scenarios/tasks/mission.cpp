@@ -1,0 +1,286 @@
+// The mission task (docs/MISSION.md): the closed loop of a search. Between its runs it keeps the
+// robot's state estimate (IMU propagation corrected by each visual-odometry pose when the
+// placement delivers it) and feeds it to the robot's controllers. Every control period it reads
+// that estimate, marks the camera's footprint in its coverage map, turns the classifier answers
+// delivered since into card sightings, reacts to bumps, picks a frontier goal and a path around
+// what it knows of the map, turns home when every target is found or its battery says so, and
+// commands the robot. The mission ends at home, at depletion or at the run's end.
+//
+// Counting rule: the estimator's op counts (autonomy/estimate) since the last period plus the
+// counts of every explore:: call of the period (coverage, card fixes, the finder, the planner,
+// the frontier search, the return rule), charged as one on-board invocation per period; the
+// command is applied when that computation is done (its result's delivery). The estimator is
+// charged here rather than as a task kind of its own because it has no result to deliver but
+// the feedback the mission's controllers read, on the same processor.
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numeric>
+
+#include "autonomy/explore/card_locator.hpp"
+#include "autonomy/explore/coverage.hpp"
+#include "autonomy/explore/energy_return.hpp"
+#include "autonomy/explore/frontier.hpp"
+#include "autonomy/explore/planner.hpp"
+#include "scenarios/tasks/mission_geometry.hpp"
+#include "scenarios/tasks/mission_report.hpp"
+#include "scenarios/tasks/task.hpp"
+
+namespace mite::scenarios {
+namespace {
+
+enum class Phase { search, returning, ended };
+
+// A back-off after a bump lasts at most this long before the robot plans again.
+constexpr sim::Time kBackOffTimeout = 2 * sim::kSecond;
+// The frontier goal is chosen again at least this often (the map keeps changing under it).
+constexpr int kReplanPeriods = 10;
+
+class MissionTask : public Task {
+ public:
+  explicit MissionTask(const TaskConfig& config)
+      : m_(std::any_cast<const MissionConfig&>(config.settings)), map_(explore::make_grid(grid_spec(m_))) {
+    log_.task = config.name;
+    log_.true_coverage = map_;
+    explore::mark_known_obstacles(log_.true_coverage, obstacle_footprints(m_.obstacles), 0.0);  // scoring: the arena's free floor
+    if (m_.map == MapMode::known) ops_ += explore::mark_known_obstacles(map_, obstacle_footprints(m_.obstacles), m_.clearance_m);
+    target_found_.assign(m_.targets.size(), false);
+    frontier_.min_cluster_cells = m_.min_cluster_cells;
+    frontier_.planner.clearance_m = m_.clearance_m;
+  }
+
+  void on_imu(TaskContext& c, const robots::ImuSample& s, const Eigen::Vector3d& gravity) override {
+    start(c);
+    if (phase_ == Phase::ended || !estimator_) return;
+    ops_ += estimator_->add_imu(navigate::InertialSample{s.time, s.specific_force_m_s2, s.angular_rate_rad_s}, gravity);
+    c.set_feedback(estimator_->current());
+    history_.push_back(estimator_->current());
+    while (!history_.empty() && history_.front().time < s.time - sim::from_seconds(m_.estimator_buffer_s)) history_.pop_front();
+  }
+
+  void on_pose(TaskContext& c, sim::Time measured_at, const Eigen::Isometry3d& world_from_body) override {
+    if (phase_ == Phase::ended || !estimator_) return;
+    ops_ += estimator_->correct(measured_at, world_from_body);
+    c.set_feedback(estimator_->current());
+  }
+
+  void on_answer(TaskContext&, const ClassAnswer& answer) override {
+    if (phase_ != Phase::ended) answers_.push_back(answer);
+  }
+
+  void run(TaskContext& c) override {
+    start(c);
+    if (phase_ == Phase::ended) return;
+    ++log_.control_steps;
+    const estimate::EstimatedState state = feedback(c);
+    const Eigen::Vector2d here = state.position_m.head<2>();
+    const sim::BodyState truth = c.body_state();
+    const Eigen::Vector2d true_here = truth.pose.position.head<2>();
+    if (!log_.estimated_path.empty()) {
+      log_.estimated_distance_m += (here - log_.estimated_path.back()).norm();
+      log_.distance_m += (true_here - log_.true_path.back()).norm();
+    }
+    log_.estimated_path.push_back(here);
+    log_.true_path.push_back(true_here);
+
+    const Eigen::Isometry3d body = world_from_body(state);
+    ops_ += explore::mark_seen(map_, world_from_optical(body, c.camera_mount()), ground_camera(m_));
+    explore::mark_seen(log_.true_coverage, world_from_optical(world_from_body(true_state(truth)), c.camera_mount()),
+                       ground_camera(m_));  // scoring, not the robot's work
+    take_answers();
+    handle_bumps(c, here, state);
+    decide(c, here);
+  }
+
+  nlohmann::json report(TaskOutputs&) const override {
+    MissionLog log = log_;
+    if (phase_ != Phase::ended && context_) close_log(*context_, log, context_->depleted_at() ? "depleted" : "duration");
+    return mission_json(m_, log);
+  }
+
+ private:
+  // The robot knows where it starts: the estimate begins at its true state then.
+  void start(TaskContext& c) {
+    if (context_) return;
+    context_ = &c;
+    if (m_.state_source == StateSource::estimate)
+      estimator_.emplace(true_state(c.body_state()), estimate::EstimatorParams{m_.estimator_buffer_s, m_.velocity_gain});
+  }
+
+  static estimate::EstimatedState true_state(const sim::BodyState& s) {
+    return {0, s.pose.position, s.linear_velocity, s.pose.orientation};
+  }
+
+  // The state the controllers act on: the estimate, or (state_source "truth") the true state,
+  // which the robot's controllers read at every step when no feedback is set.
+  estimate::EstimatedState feedback(const TaskContext& c) const {
+    return estimator_ ? estimator_->current() : true_state(c.body_state());
+  }
+
+  // The estimated state at (or just before) a frame's time, for a card seen in that frame.
+  estimate::EstimatedState state_at(sim::Time t, const estimate::EstimatedState& fallback) const {
+    const auto after = std::upper_bound(history_.begin(), history_.end(), t,
+                                        [](sim::Time v, const estimate::EstimatedState& s) { return v < s.time; });
+    return after == history_.begin() ? fallback : *std::prev(after);
+  }
+
+  void take_answers() {
+    const estimate::EstimatedState now = feedback(*context_);
+    for (const ClassAnswer& a : answers_) {
+      const estimate::EstimatedState then = estimator_ ? state_at(a.frame_time, now) : now;
+      const explore::CardFix fix = explore::locate_card(ground_camera(m_), world_from_optical(world_from_body(then), context_->camera_mount()),
+                                                        explore::PixelBox{a.u_min, a.v_min, a.u_max, a.v_max}, m_.card_width_m);
+      ops_ += fix.ops;
+      const explore::FinderStep step = explore::add_sighting(
+          finder_, explore::Sighting{a.frame_time, a.class_id, a.confidence, fix.position_m},
+          explore::FinderParams{m_.frames_to_confirm, m_.min_confidence, m_.merge_radius_m});
+      ops_ += step.ops;
+      if (!step.newly_found) continue;
+      log_.found.push_back(*step.newly_found);
+      context_->record("found", {static_cast<double>(step.newly_found->class_id), step.newly_found->position_m.x(),
+                                 step.newly_found->position_m.y()});
+      for (std::size_t i = 0; i < m_.targets.size(); ++i)
+        if (m_.targets[i] == step.newly_found->class_id) target_found_[i] = true;
+    }
+    answers_.clear();
+  }
+
+  // A new contact: mark the map ahead blocked (map "bump") and back off along the heading.
+  void handle_bumps(TaskContext& c, const Eigen::Vector2d& here, const estimate::EstimatedState& state) {
+    const std::int64_t bumps = c.bumps();
+    if (bumps <= log_.collisions) return;
+    log_.collisions = bumps;
+    const double yaw = ground_yaw(state.world_from_body);
+    const Eigen::Vector2d ahead(std::cos(yaw), std::sin(yaw));
+    if (m_.map == MapMode::bump) ops_ += explore::mark_blocked(map_, here + ahead * m_.bump_radius_m, m_.bump_radius_m);
+    back_off_goal_ = here - ahead * m_.back_off_m;
+    back_off_until_ = c.now() + kBackOffTimeout;
+    path_.clear();
+    c.record("bump", {here.x(), here.y()});
+  }
+
+  void decide(TaskContext& c, const Eigen::Vector2d& here) {
+    const bool all_found = std::all_of(target_found_.begin(), target_found_.end(), [](bool f) { return f; });
+    const explore::PlanResult home = explore::plan_path(map_, here, m_.home_m, frontier_.planner);
+    ops_ += home.ops;
+    if (phase_ == Phase::search) {
+      if (all_found) begin_return(c, "all targets found");
+      const double left = c.battery_left_j();
+      const std::vector<double> spent = c.energy_spent_by_category_j();
+      const double distance_home = home.path.found ? home.path.length_m : (m_.home_m - here).norm();
+      ops_ += explore::kShouldReturnOps;
+      if (phase_ == Phase::search &&
+          explore::should_return(distance_home, {std::accumulate(spent.begin(), spent.end(), 0.0), log_.estimated_distance_m},
+                                 left, {m_.return_margin, m_.min_energy_per_m_j})) {
+        begin_return(c, "battery");
+        log_.battery_low_at_m = c.body_state().pose.position.head<2>();
+      }
+    }
+    if (phase_ == Phase::returning && (here - m_.home_m).norm() <= m_.home_tolerance_m) {
+      end(c, "home");
+      return;
+    }
+    MotionCommand command;
+    command.speed_m_s = m_.speed_m_s;
+    if (back_off_goal_ && c.now() < back_off_until_ && (here - *back_off_goal_).norm() > m_.goal_tolerance_m) {
+      command.hold = false;
+      command.goal_m = *back_off_goal_;
+      command.yaw_rad = std::nullopt;
+      send(c, command);
+      return;
+    }
+    back_off_goal_.reset();
+    if (phase_ == Phase::returning) {
+      path_ = home.path.found ? home.path.waypoints_m : std::vector<Eigen::Vector2d>{m_.home_m};
+    } else if (path_.empty() || ++periods_since_plan_ >= kReplanPeriods) {
+      const explore::GoalResult goal = explore::next_frontier_goal(map_, here, frontier_);
+      ops_ += goal.ops;
+      ++log_.replans;
+      periods_since_plan_ = 0;
+      if (!goal.goal_m) {
+        begin_return(c, "explored");
+        path_ = home.path.found ? home.path.waypoints_m : std::vector<Eigen::Vector2d>{m_.home_m};
+      } else {
+        path_ = goal.path.found ? goal.path.waypoints_m : std::vector<Eigen::Vector2d>{*goal.goal_m};
+      }
+    }
+    while (path_.size() > 1 && (path_.front() - here).norm() <= m_.goal_tolerance_m) path_.erase(path_.begin());
+    if (phase_ == Phase::search && path_.size() == 1 && (path_.front() - here).norm() <= m_.goal_tolerance_m) path_.clear();
+    if (!path_.empty()) {
+      command.hold = false;
+      command.goal_m = path_.front();
+    }
+    send(c, command);
+  }
+
+  // This period's decision is charged as one on-board computation; the robot acts on it when
+  // the computation is done.
+  void send(TaskContext& c, const MotionCommand& command) {
+    energy::TaskWork work;
+    work.compute = ops_;
+    ops_ = {};
+    TaskContext* on = &c;
+    c.invoke(work, [on, command](energy::Placement, sim::Time, bool delivered) {
+      if (delivered) on->command(command);
+    });
+  }
+
+  void begin_return(TaskContext& c, const char* reason) {
+    if (phase_ != Phase::search) return;
+    phase_ = Phase::returning;
+    log_.return_reason = reason;
+    log_.return_at = c.now();
+    path_.clear();
+    c.record("return", {sim::to_seconds(c.now())});
+  }
+
+  void end(TaskContext& c, const char* reason) {
+    phase_ = Phase::ended;
+    close_log(c, log_, reason);
+    MotionCommand hold;
+    c.command(hold);
+    c.record("mission_end", {sim::to_seconds(c.now())});
+    c.done();
+  }
+
+  void close_log(const TaskContext& c, MissionLog& log, const char* reason) const {
+    log.end_reason = reason;
+    log.ended_at = c.depleted_at() && std::string(reason) == "depleted" ? *c.depleted_at() : c.now();
+    log.final_localisation_error_m = (feedback(c).position_m - c.body_state().pose.position).norm();
+    log.energy_by_category_j = c.energy_spent_by_category_j();
+    const double left = c.battery_left_j();
+    log.battery_limited = std::isfinite(left);
+    log.battery_left_j = log.battery_limited ? left : 0.0;
+    log.estimated_coverage = explore::coverage_fraction(map_);
+  }
+
+  const MissionConfig& m_;
+  explore::GridMap map_;  // the robot's own: estimated coverage, known or bumped obstacles
+  explore::FrontierParams frontier_;
+  explore::FinderState finder_;
+  std::vector<bool> target_found_;
+  std::optional<estimate::StateEstimator> estimator_;
+  std::deque<estimate::EstimatedState> history_;  // the estimate after each IMU sample, buffer_s long
+  std::vector<ClassAnswer> answers_;              // delivered since the last period
+  std::vector<Eigen::Vector2d> path_;             // the waypoints still ahead
+  std::optional<Eigen::Vector2d> back_off_goal_;
+  sim::Time back_off_until_ = 0;
+  int periods_since_plan_ = 0;
+  Phase phase_ = Phase::search;
+  sim::OpCounts ops_;  // counted since the last charge
+  TaskContext* context_ = nullptr;
+  MissionLog log_;
+};
+
+void read_mission_task(ObjectReader& task, TaskReadContext& c, TaskConfig& config) { config.settings = read_mission(task, c); }
+
+}  // namespace
+
+TaskKind task_kind_mission() {
+  return {.name = "mission", .trigger = TaskTrigger::period, .report_section = "mission", .needs_labels = false,
+          .stage = std::nullopt, .read = read_mission_task, .make = make_task<MissionTask>, .link = link_mission,
+          .ends_run = true};
+}
+
+}  // namespace mite::scenarios
