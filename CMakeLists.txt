@@ -53,6 +53,7 @@ mite_add_module(autonomy/nn)
 mite_add_module(autonomy/classify)
 mite_add_module(autonomy/navigate)
 mite_add_module(autonomy/locomote)
+mite_add_module(autonomy/estimate)
 mite_add_module(scenarios)
 
 # The autonomy libraries take plain inputs and link the kernel (mite_kernel), never the ODE world

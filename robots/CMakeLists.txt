@@ -8,6 +8,7 @@ add_library(mite_robots
   quadrotor_airframe.cpp
   quadrotor.cpp
   waypoint_path.cpp
+  goal_control.cpp
   rig.cpp
   imu.cpp
   camera_mount.cpp

@@ -54,7 +54,7 @@ add_library(mite_scenarios
   cli/stop_signals.cpp
 )
 target_include_directories(mite_scenarios PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(mite_scenarios PUBLIC mite_world mite_energy mite_robots mite_render mite_navigate mite_classify nlohmann_json::nlohmann_json CLI11::CLI11 ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
+target_link_libraries(mite_scenarios PUBLIC mite_world mite_energy mite_robots mite_render mite_navigate mite_estimate mite_classify nlohmann_json::nlohmann_json CLI11::CLI11 ${MITE_OPENCV_LIBS} PRIVATE mite_image_codecs)
 
 # The CLI (cli/): main.cpp, cli.cpp and the scenario commands, over mite_scenarios and the
 # command modules.

@@ -107,9 +107,15 @@ struct ImuConfig {
   double power_w = 0.0;  // constant draw while the robot is alive (sensing/imu)
 };
 
+// /robots/*/control: who decides where a robot goes. script: its waypoints, quadrotor command or
+// gait, as written (the default); mission: it follows the mission's MotionCommands
+// (scenarios/run/robot_model.hpp) and holds until the first one.
+enum class ControlMode { script, mission };
+
 struct RobotConfig {
   std::string name;
   std::string kind;  // "body", "walker", "quadrotor" or "rig"
+  ControlMode control = ControlMode::script;  // walker, quadrotor, rig
   sim::BodySpec body;  // kind "body"
   robots::WalkerParams walker;
   QuadrotorConfig quadrotor;

@@ -1,0 +1,131 @@
+#include "autonomy/estimate/state_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mite::estimate {
+namespace {
+
+navigate::InertialState to_inertial(const EstimatedState& s) {
+  navigate::InertialState i;
+  i.time = s.time;
+  i.position_m = s.position_m;
+  i.velocity_m_s = s.velocity_m_s;
+  i.world_from_body = s.world_from_body.normalized();
+  return i;
+}
+
+// One IMU interval propagated, counted by navigate's rule; a sample not after the state is none.
+void advance(navigate::InertialState& state, const navigate::InertialSample& sample, const Eigen::Vector3d& gravity,
+             sim::OpCounts& ops) {
+  if (sample.time <= state.time) return;
+  navigate::propagate(state, sample, gravity);
+  ops.macs_fp32 += static_cast<std::int64_t>(navigate::kInertialMacsPerSample);
+}
+
+// `sample`'s readings over the part of its interval up to `until`.
+navigate::InertialSample clipped(navigate::InertialSample sample, sim::Time until) {
+  sample.time = until;
+  return sample;
+}
+
+}  // namespace
+
+sim::Problems EstimatorParams::validate() const {
+  sim::Problems problems;
+  sim::require_in(problems, "buffer_s", buffer_s, 1e-9, 3600.0);
+  sim::require_in(problems, "velocity_gain", velocity_gain, 0.0, 1.0);
+  return problems;
+}
+
+StateEstimator::StateEstimator(const EstimatedState& start, const EstimatorParams& params)
+    : params_(params), anchor_(to_inertial(start)), previous_fix_time_(start.time), newest_(anchor_) {
+  sim::throw_if_any(params.validate(), "state estimator");
+  publish(newest_);
+}
+
+const EstimatedState& StateEstimator::current() const { return current_; }
+
+void StateEstimator::publish(const navigate::InertialState& state) {
+  newest_ = state;
+  current_.time = state.time;
+  current_.position_m = state.position_m;
+  current_.velocity_m_s = state.velocity_m_s;
+  current_.world_from_body = state.world_from_body;
+}
+
+sim::OpCounts StateEstimator::add_imu(const navigate::InertialSample& sample, const Eigen::Vector3d& gravity_m_s2) {
+  sim::OpCounts ops;
+  if (sample.time <= newest_.time) return ops;
+  navigate::InertialState next = newest_;
+  advance(next, sample, gravity_m_s2, ops);
+  entries_.push_back(Entry{sample, gravity_m_s2, next});
+  publish(next);
+  trim();
+  return ops;
+}
+
+void StateEstimator::trim() {
+  // Keep every sample whose interval reaches into the last buffer_s; the state after a dropped
+  // sample becomes the anchor, the oldest time a measurement can still be placed at.
+  const sim::Time oldest_kept = newest_.time - sim::from_seconds(params_.buffer_s);
+  while (!entries_.empty() && entries_.front().after.time <= oldest_kept) {
+    anchor_ = entries_.front().after;
+    entries_.pop_front();
+  }
+}
+
+sim::OpCounts StateEstimator::correct(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) {
+  sim::OpCounts ops;
+  // The first sample ending after measured_at, by binary search (its comparisons counted).
+  const auto first_after = std::upper_bound(entries_.begin(), entries_.end(), measured_at,
+                                            [&ops](sim::Time t, const Entry& e) {
+                                              ++ops.comparisons;
+                                              return t < e.sample.time;
+                                            });
+  if (measured_at < anchor_.time) {
+    ++drops_.too_old;
+    return ops;
+  }
+  if (last_fix_ && measured_at <= last_fix_->time) {
+    ++drops_.out_of_order;
+    return ops;
+  }
+
+  // The prior at measured_at: from the newest state at or before it (a buffered one, the anchor,
+  // or the last correction if that lies inside the same sample interval), over the part of the
+  // straddling sample up to measured_at, or with the newest readings held past the newest sample.
+  navigate::InertialState prior = first_after == entries_.begin() ? anchor_ : std::prev(first_after)->after;
+  if (last_fix_ && last_fix_->time > prior.time) prior = *last_fix_;
+  if (first_after != entries_.end()) {
+    advance(prior, clipped(first_after->sample, measured_at), first_after->gravity_m_s2, ops);
+  } else if (!entries_.empty()) {
+    advance(prior, clipped(entries_.back().sample, measured_at), entries_.back().gravity_m_s2, ops);
+  }
+  prior.time = measured_at;  // with no sample at all, the state is held still up to measured_at
+
+  // The reset: the measured pose, and a velocity nudged by the innovation spread over the time
+  // since the previous correction (a velocity error e makes a position error e x that time).
+  navigate::InertialState fixed = prior;
+  const Eigen::Vector3d innovation = world_from_body.translation() - prior.position_m;
+  const double since_s = sim::to_seconds(measured_at - previous_fix_time_);
+  if (since_s > 0.0) fixed.velocity_m_s += (params_.velocity_gain / since_s) * innovation;
+  fixed.position_m = world_from_body.translation();
+  fixed.world_from_body = Eigen::Quaterniond(world_from_body.rotation()).normalized();
+  ops.macs_fp32 += kCorrectionMacs;
+  ops.elementwise_ops += kCorrectionElementwiseOps;
+  last_fix_ = fixed;
+  previous_fix_time_ = measured_at;
+  ++corrections_;
+
+  // Replay: the rest of the straddling sample, then every later one.
+  navigate::InertialState state = fixed;
+  for (auto it = first_after; it != entries_.end(); ++it) {
+    advance(state, it->sample, it->gravity_m_s2, ops);
+    it->after = state;
+  }
+  publish(state);
+  return ops;
+}
+
+}  // namespace mite::estimate

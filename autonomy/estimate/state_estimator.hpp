@@ -1,0 +1,103 @@
+#pragma once
+// The robot's own state estimate between task results: strapdown IMU propagation
+// (navigate::propagate, the dead reckoning visual odometry already uses for its scale) corrected
+// by pose measurements (a visual-odometry result) that arrive late. A measurement taken at
+// `measured_at` and delivered now resets the state at `measured_at` to the measured pose, nudges
+// the velocity by the position innovation, and replays the buffered IMU samples taken since, so
+// the estimate is "the newest measurement propagated by the IMU to now" (latency is causal).
+//
+// Plain data in and out, no event queue, no prices: every call returns its op counts.
+//
+// Counting rule (fp32 MACs; what the arithmetic below does, counted by hand):
+//   - one IMU interval propagated (a new sample, a replayed one, or the part of a sample up to a
+//     measurement's time): navigate::kInertialMacsPerSample MACs;
+//   - a correction: kCorrectionMacs MACs (velocity += gain / dt x innovation, 3 axes) and
+//     kCorrectionElementwiseOps element-wise ops (innovation: 3 subtractions; gain / dt: 1
+//     division), the comparisons of the binary search for the measurement's place in the buffer
+//     (counted as made), plus one propagated interval per IMU interval re-integrated: the part
+//     of the sample that straddles measured_at (split in two), then every later sample.
+//   A measurement the estimator drops (too old, stale) costs only its search comparisons.
+//
+// Deterministic handling of awkward measurements (counted in drops()):
+//   - older than the buffer (measured before its oldest state, about buffer_s before the newest
+//     sample): dropped, the estimate is unchanged;
+//   - out of order (measured at or before the last measurement applied): dropped, the estimate is
+//     unchanged; the newer one already reset the state after its time, and applying an older one
+//     and replaying would undo it;
+//   - newer than the newest IMU sample: the state is propagated to measured_at with the newest
+//     sample's readings held (the IMU's zero-order hold), then reset; the estimate's time becomes
+//     measured_at and the next sample propagates from there.
+// An IMU sample at or before the estimate's time changes nothing and is not kept (0 ops).
+#include <cstdint>
+#include <deque>
+#include <optional>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "autonomy/navigate/inertial_odometry.hpp"
+#include "sim/op_counts.hpp"
+#include "sim/problems.hpp"
+#include "sim/time.hpp"
+
+namespace mite::estimate {
+
+inline constexpr std::int64_t kCorrectionMacs = 3;
+inline constexpr std::int64_t kCorrectionElementwiseOps = 4;
+
+struct EstimatorParams {
+  double buffer_s = 5.0;       // IMU history kept for replay; (0, 3600] s
+  double velocity_gain = 0.5;  // share of innovation / (time since the previous correction) added to the velocity; [0, 1]
+  sim::Problems validate() const;  // fields buffer_s, velocity_gain
+};
+
+struct EstimatedState {
+  sim::Time time = 0;
+  Eigen::Vector3d position_m{0, 0, 0}, velocity_m_s{0, 0, 0};  // world frame
+  Eigen::Quaterniond world_from_body = Eigen::Quaterniond::Identity();
+};
+
+// Why measurements were dropped, so far.
+struct EstimatorDrops {
+  std::int64_t too_old = 0;
+  std::int64_t out_of_order = 0;
+};
+
+class StateEstimator {
+ public:
+  // Throws std::invalid_argument with the problems of params.validate().
+  StateEstimator(const EstimatedState& start, const EstimatorParams&);
+  // IMU propagation to the sample's time; the sample is kept for replay.
+  sim::OpCounts add_imu(const navigate::InertialSample&, const Eigen::Vector3d& gravity_m_s2);
+  // A pose of the body measured at `measured_at` (world from body) that arrives now: the state
+  // at measured_at becomes the measurement (velocity corrected by velocity_gain from the
+  // position innovation), and the samples after measured_at are replayed to the newest one.
+  sim::OpCounts correct(sim::Time measured_at, const Eigen::Isometry3d& world_from_body);
+  const EstimatedState& current() const;
+
+  const EstimatorParams& params() const { return params_; }
+  const EstimatorDrops& drops() const { return drops_; }
+  std::int64_t corrections() const { return corrections_; }
+  std::size_t buffered_samples() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    navigate::InertialSample sample;
+    Eigen::Vector3d gravity_m_s2;
+    navigate::InertialState after;  // the estimate once this sample was taken in
+  };
+  void trim();
+  void publish(const navigate::InertialState& state);
+
+  EstimatorParams params_;
+  navigate::InertialState anchor_;         // the state just before the oldest buffered sample
+  std::optional<navigate::InertialState> last_fix_;  // the state the last correction set
+  sim::Time previous_fix_time_;            // of the last correction (the start before any)
+  std::deque<Entry> entries_;              // in time order
+  navigate::InertialState newest_;         // the estimate, as navigate's state
+  EstimatedState current_;
+  EstimatorDrops drops_;
+  std::int64_t corrections_ = 0;
+};
+
+}  // namespace mite::estimate
