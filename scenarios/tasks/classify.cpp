@@ -134,7 +134,7 @@ void read_classify_task(ObjectReader& task, TaskReadContext& c, TaskConfig& conf
 
 TaskKind task_kind_classify() {
   return {.name = "classify", .trigger = TaskTrigger::camera_frame, .report_section = "classification", .needs_labels = true,
-          .stage = Stage::classifier, .read = read_classify_task, .make = make_task<ClassifyTask>};
+          .stage = Stage::classifier, .read = read_classify_task, .make = make_task<ClassifyTask>, .link = {}, .ends_run = false};
 }
 
 }  // namespace mite::scenarios

@@ -165,7 +165,7 @@ void read_visual_odometry_task(ObjectReader& task, TaskReadContext& c, TaskConfi
 TaskKind task_kind_visual_odometry() {
   return {.name = "visual_odometry", .trigger = TaskTrigger::camera_frame, .report_section = "navigation",
           .needs_labels = false, .stage = Stage::visual_odometry, .read = read_visual_odometry_task,
-          .make = make_task<VisualOdometryTask>};
+          .make = make_task<VisualOdometryTask>, .link = {}, .ends_run = false};
 }
 
 }  // namespace mite::scenarios

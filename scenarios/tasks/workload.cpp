@@ -41,7 +41,7 @@ class WorkloadTask : public Task {
 TaskKind task_kind_workload() {
   // No report section (its tally in robots[].tasks is all it reports), no stage (its time counts as "other").
   return {.name = "workload", .trigger = TaskTrigger::period, .report_section = "", .needs_labels = false,
-          .stage = std::nullopt, .read = read_workload, .make = make_task<WorkloadTask>};
+          .stage = std::nullopt, .read = read_workload, .make = make_task<WorkloadTask>, .link = {}, .ends_run = false};
 }
 
 }  // namespace mite::scenarios

@@ -1,0 +1,42 @@
+// A mission's keys are checked before anything runs: each bad value below is refused by
+// `mite run` with exit code 2, a message naming its JSON path, and no output folder.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <utility>
+#include <vector>
+
+#include "tests/support/process.hpp"
+
+using mite::testing::run_process;
+
+TEST(MissionConfig, EveryBadMissionKeyIsRefusedWithItsPathAndWritesNothing) {
+  const std::string scenario = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/explore.json";
+  const std::string m = "/robots/0/tasks/2";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {m + "/targets=[\"Sock\"]", m + "/targets/0: \"Sock\" is not a class"},
+      {m + "/targets=[\"Trouser\", \"Trouser\"]", m + "/targets/1: \"Trouser\" is listed twice"},
+      {m + "/targets=[]", m + "/targets: expected at least one class name"},
+      {m + "/home_m=[9, 9]", m + "/home_m: [9.000000, 9.000000] is outside the arena"},
+      {m + "/cell_m=0", m + "/cell_m: expected a number in (0, 10]"},
+      {m + "/cell_m=0.0001", m + "/cell_m: the arena would have"},
+      {m + "/map=\"sonar\"", m + "/map: expected one of \"known\", \"bump\""},
+      {m + "/state_source=\"guess\"", m + "/state_source: expected one of \"estimate\", \"truth\""},
+      {m + "/arena/max_m=[-2, -2]", m + "/arena/max_m: expected above /arena/min_m"},
+      {m + "/placement=\"offload\"", m + "/placement: a mission decides on board"},
+      {m + "/finder/frames_to_confirm=0", m + "/finder/frames_to_confirm: expected an integer in [1, 1000]"},
+      {m + "/return/margin=-1", m + "/return/margin: expected a number in [0, 100]"},
+      {m + "/speed_m_s=0", m + "/speed_m_s: expected a number in (0, 100]"},
+      {m + "/estimator/velocity_gain=2", m + "/estimator/velocity_gain: expected a number in [0, 1]"},
+      {m + "/bump/radius_m=0", m + "/bump/radius_m: expected a number in (0, 10]"},
+      {m + "/homme_m=[0, 0]", m + "/homme_m: unknown key"},
+      {"/robots/0/imu/enabled=false", m + "/state_source: \"estimate\" needs the robot's IMU"},
+  };
+  for (const auto& [set, expected] : cases) {
+    const std::string out = mite::testing::make_temp_dir("mission_config") + "/out";
+    const auto r = run_process({MITE_BINARY, "run", scenario, "--out", out, "--set", set});
+    EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << set << ": expected\n  " << expected << "\ngot\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << set << ": output directory was created";
+  }
+}
