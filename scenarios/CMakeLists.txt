@@ -50,6 +50,7 @@ add_library(mite_scenarios
   report/svg_plots.cpp
   report/report_inputs.cpp
   report/report_html.cpp
+  report/mission_html.cpp
   report/report_results_html.cpp
   report/report_command.cpp
   cli/seed_option.cpp

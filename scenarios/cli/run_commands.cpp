@@ -92,8 +92,28 @@ void refuse_foreign_output_dir(const std::string& dir, const std::string& scenar
                     "; choose another directory or pass --force"});
 }
 
+// The mission's outcome comes first: what the run was for.
+void print_mission(const nlohmann::json& mission) {
+  if (mission.is_null()) return;
+  for (const auto& m : mission["robots"]) {
+    const auto& e = m["energy_j"];
+    std::printf("mission    %s: %s found %lld of %lld targets (%lld false) and ended at %s after %.2f s (returned: %s)\n",
+                m["success"].get<bool>() ? "SUCCESS" : "FAILURE", m["robot"].get<std::string>().c_str(),
+                static_cast<long long>(m["targets_found"].get<std::int64_t>()), static_cast<long long>(m["targets_total"].get<std::int64_t>()),
+                static_cast<long long>(m["false_finds"].get<std::int64_t>()), m["end"].get<std::string>().c_str(),
+                m["mission_time_s"].get<double>(),
+                m["return"]["reason"].is_null() ? "no" : m["return"]["reason"].get<std::string>().c_str());
+    std::printf("           %.2f m travelled, %lld collisions, %.0f %% of the arena seen, localisation error %.3f m at the end; "
+                "%.4g J spent%s\n",
+                m["distance_m"].get<double>(), static_cast<long long>(m["collisions"].get<std::int64_t>()),
+                100.0 * m["coverage"].get<double>(), m["final_localisation_error_m"].get<double>(), e["total"].get<double>(),
+                m["battery_left_j"].is_null() ? "" : (", " + std::to_string(m["battery_left_j"].get<double>()) + " J left").c_str());
+  }
+}
+
 void print_summary(const RunResult& result) {
   const auto& r = result.report;
+  if (r.contains("mission")) print_mission(r["mission"]);
   std::printf("scenario   %s (sha256 %s...)\n", r["scenario"]["name"].get<std::string>().c_str(),
               r["scenario"]["sha256"].get<std::string>().substr(0, 12).c_str());
   std::printf("simulated  %.3f s in %.3f s wall (%s real time), %llu events\n", r["sim_time_s"].get<double>(),

@@ -12,6 +12,7 @@
 #include "scenarios/config/load.hpp"
 #include "scenarios/run/output_files.hpp"
 #include "scenarios/report/html_page.hpp"
+#include "scenarios/report/mission_html.hpp"
 #include "scenarios/report/report_inputs.hpp"
 #include "scenarios/report/report_results_html.hpp"
 #include "scenarios/report/svg_plots.hpp"
@@ -223,6 +224,7 @@ std::string robot_section(const json& robot, const fs::path& run_dir) {
                                              : ""))});
   else
     pose.push_back({"battery", "unlimited supply"});
+  out += mission_section(robot);
   out += "<h3>Final state</h3>\n" + html::table({"", ""}, pose);
   out += energy_section(robot, run_dir);
   out += tasks_section(robot);

@@ -81,6 +81,23 @@ json camera_json(const RobotRun& robot) {
           {"last_frame_hash", sim::hex64(robot.last_frame_hash)}};
 }
 
+// The missions' outcome, first in report.json: every robot's mission row (robots[].mission)
+// without its top-down map, and whether all succeeded; null without a mission.
+json mission_summary_json(const json& robots) {
+  json rows = json::array();
+  bool success = true;
+  for (const auto& robot : robots)
+    if (robot.contains("mission"))
+      for (json row : robot["mission"]) {
+        row.erase("top_down");
+        row["robot"] = robot["name"];
+        success = success && row["success"].get<bool>();
+        rows.push_back(std::move(row));
+      }
+  if (rows.empty()) return nullptr;
+  return {{"success", success}, {"robots", rows}};
+}
+
 }  // namespace
 
 json robot_json(const RunState& run, std::size_t index, TaskOutputs& outputs) {
@@ -129,6 +146,7 @@ json run_report(const RunState& run, json robots, sim::Time end, double wall_s) 
       {"events", run.scheduler.executed()},
       {"trace_records", run.trace.records()},
       {"trace_hash", sim::hex64(run.trace.hash())},
+      {"mission", mission_summary_json(robots)},
       {"robots", std::move(robots)},
       {"base_station", {{"energy_j", joules(base_station_fj)}, {"channel", channel_json(run.channel, end)}}},
       {"renderer", renderer},

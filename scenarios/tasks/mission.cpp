@@ -47,6 +47,7 @@ class MissionTask : public Task {
     if (m_.map == MapMode::known) ops_ += explore::mark_known_obstacles(map_, obstacle_footprints(m_.obstacles), m_.clearance_m);
     target_found_.assign(m_.targets.size(), false);
     frontier_.min_cluster_cells = m_.min_cluster_cells;
+    frontier_.min_goal_distance_m = m_.min_goal_distance_m;
     frontier_.planner.clearance_m = m_.clearance_m;
   }
 

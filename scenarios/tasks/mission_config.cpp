@@ -1,6 +1,7 @@
 #include "scenarios/tasks/mission_config.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "autonomy/classify/datasets.hpp"
 #include "autonomy/classify/train_job.hpp"
@@ -9,7 +10,11 @@
 namespace mite::scenarios {
 namespace {
 
-std::string xy_text(const Eigen::Vector2d& v) { return "[" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + "]"; }
+std::string xy_text(const Eigen::Vector2d& v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "[%g, %g]", v.x(), v.y());
+  return text;
+}
 
 bool inside(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   return p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= hi.x() && p.y() <= hi.y();
@@ -51,6 +56,7 @@ MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
   m.card_width_m = t.number("card_width_m", m.card_width_m, Range::left_open(0.0, 10.0));
   m.camera_range_m = t.number("camera_range_m", m.camera_range_m, Range::left_open(0.0, 1000.0));
   m.min_cluster_cells = static_cast<int>(t.integer("min_cluster_cells", m.min_cluster_cells, 1, 1'000'000));
+  m.min_goal_distance_m = t.number("min_goal_distance_m", m.min_goal_distance_m, Range::closed(0.0, 100.0));
 
   ObjectReader finder = t.object("finder");
   m.frames_to_confirm = static_cast<int>(finder.integer("frames_to_confirm", m.frames_to_confirm, 1, 1000));

@@ -47,6 +47,7 @@ struct MissionConfig {
   double return_margin = 0.3;
   double min_energy_per_m_j = 0.0;
   int min_cluster_cells = 3;
+  double min_goal_distance_m = 0.3;  // frontier cells nearer than this are not goals
   double back_off_m = 0.1;         // map "bump": how far the robot backs off after a contact
   double bump_radius_m = 0.1;      // and how much of the map ahead it marks blocked
   double estimator_buffer_s = 5.0;

@@ -17,7 +17,7 @@ TEST(MissionConfig, EveryBadMissionKeyIsRefusedWithItsPathAndWritesNothing) {
       {m + "/targets=[\"Sock\"]", m + "/targets/0: \"Sock\" is not a class"},
       {m + "/targets=[\"Trouser\", \"Trouser\"]", m + "/targets/1: \"Trouser\" is listed twice"},
       {m + "/targets=[]", m + "/targets: expected at least one class name"},
-      {m + "/home_m=[9, 9]", m + "/home_m: [9.000000, 9.000000] is outside the arena"},
+      {m + "/home_m=[9, 9]", m + "/home_m: [9, 9] is outside the arena"},
       {m + "/cell_m=0", m + "/cell_m: expected a number in (0, 10]"},
       {m + "/cell_m=0.0001", m + "/cell_m: the arena would have"},
       {m + "/map=\"sonar\"", m + "/map: expected one of \"known\", \"bump\""},
