@@ -44,7 +44,7 @@ const VoFixture& fixture(DetectorKind kind, double noise_sigma) {
   return f;
 }
 
-// The LK settings of scenarios/examples/explore.json: a 15 x 15 window on 2 levels, dropping
+// The LK settings of scenarios/examples/explore_scripted.json: a 15 x 15 window on 2 levels, dropping
 // tracks whose patch error is above 24.
 VoParams with_explore_tracking(VoParams params) {
   params.klt.window = 15;

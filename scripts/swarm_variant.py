@@ -8,9 +8,9 @@ masks, images) are rewritten so the variant finds them from where it is written.
 
 Used for scenarios/examples/explore_swarm.json and for the scaling runs of docs/PERFORMANCE.md:
 
-    scripts/swarm_variant.py scenarios/examples/explore.json --robots 10 --spacing 0.15 --name explore_swarm \
+    scripts/swarm_variant.py scenarios/examples/explore_scripted.json --robots 10 --spacing 0.15 --name explore_swarm \
         --duration 6 --camera-rate 5 --shared-channel --offload classifier --out scenarios/examples/explore_swarm.json
-    scripts/swarm_variant.py scenarios/examples/explore.json --robots 100 --out /tmp/explore_100.json
+    scripts/swarm_variant.py scenarios/examples/explore_scripted.json --robots 100 --out /tmp/explore_100.json
 """
 import argparse
 import copy
