@@ -9,6 +9,7 @@ add_library(mite_robots
   quadrotor.cpp
   waypoint_path.cpp
   goal_control.cpp
+  bump_counter.cpp
   rig.cpp
   imu.cpp
   camera_mount.cpp

@@ -40,8 +40,9 @@ struct FlightControllerMemory {
   PidMemory rate[3];
 };
 
-// The measured state the controller sees (ground truth from the world: state estimation is
-// not modelled; an IMU-based estimator would take this struct's place).
+// The measured state the controller sees: the body's true state, except that a quadrotor given
+// a position feedback (Quadrotor::set_position_feedback, a state estimate) puts that feedback's
+// position and velocity here for the position loop.
 struct FlightState {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();

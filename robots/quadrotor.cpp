@@ -66,12 +66,18 @@ void Quadrotor::command(const FlightCommand& command) {
     if (!std::isfinite(at->roll_rad + at->pitch_rad + at->yaw_rad + at->thrust_n))
       throw sim::NumericDivergence(who + "attitude command is not finite");
   } else if (const auto* p = std::get_if<PositionCommand>(&command)) {
-    if (!p->position_m.allFinite() || !std::isfinite(p->yaw_rad))
+    if (!p->position_m.allFinite() || !std::isfinite(p->yaw_rad) || !p->velocity_m_s.allFinite())
       throw sim::NumericDivergence(who + "position command is not finite");
   } else if (const auto* path = std::get_if<PathCommand>(&command)) {
     sim::throw_if_any(path->path.validate(), who + "path command");
   }
   command_ = command;
+}
+
+void Quadrotor::set_position_feedback(const std::optional<PositionFeedback>& feedback) {
+  if (feedback && !(feedback->position_m.allFinite() && feedback->velocity_m_s.allFinite()))
+    throw sim::NumericDivergence("quadrotor '" + params_.name + "': position feedback is not finite");
+  position_feedback_ = feedback;
 }
 
 FlightState Quadrotor::flight_state() const {
@@ -111,6 +117,7 @@ void Quadrotor::apply_controls(sim::Time now) {
       double yaw = 0.0;
       if (const auto* p = std::get_if<PositionCommand>(&command_)) {
         target = p->position_m;
+        target_velocity = p->velocity_m_s;
         yaw = p->yaw_rad;
       } else {
         const PathSample s = path_at(std::get<PathCommand>(command_).path, now);
@@ -120,7 +127,12 @@ void Quadrotor::apply_controls(sim::Time now) {
         const Eigen::Vector3d forward = s.orientation * Eigen::Vector3d::UnitX();
         yaw = std::atan2(forward.y(), forward.x());
       }
-      const ThrustAndAttitude ta = position_hold(c, memory_, state, target, yaw, a.mass_kg, -world_.params().gravity.z(), dt_s,
+      FlightState position_state = state;
+      if (position_feedback_) {
+        position_state.position = position_feedback_->position_m;
+        position_state.velocity = position_feedback_->velocity_m_s;
+      }
+      const ThrustAndAttitude ta = position_hold(c, memory_, position_state, target, yaw, a.mass_kg, -world_.params().gravity.z(), dt_s,
                                                  target_velocity, target_acceleration);
       rates = attitude_to_rates(c, memory_, state, ta.attitude, dt_s);
       thrust = ta.thrust_n;

@@ -6,6 +6,7 @@
 // Driving: before each physics step the runner calls apply_controls(now), which runs the
 // controller for the active command, advances the motor lag by one dt and applies the wrench;
 // after the step, after_step() adds each rotor's induced power x dt to its work.
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -48,6 +49,14 @@ struct AttitudeCommand {
 struct PositionCommand {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();  // the target's, fed forward (zero: hold it at rest)
+};
+// The position and velocity the position loop acts on, in place of the body's true ones (a
+// state estimate). The attitude and rate loops keep the body's own orientation and rates, as an
+// on-board IMU gives them.
+struct PositionFeedback {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();
 };
 // Fly a scripted path: at each step the position controller is given the path's position,
 // velocity, acceleration and heading (yaw; the path's pitch and roll are ignored: a quadrotor tilts to
@@ -73,6 +82,9 @@ class Quadrotor {
   // Throws std::invalid_argument for non-finite values or negative motor thrusts.
   void command(const FlightCommand& command);
   const FlightCommand& current_command() const { return command_; }
+  // From the next step on, the position loop acts on `feedback` (none: the true state, the
+  // default). Throws sim::NumericDivergence for a non-finite feedback.
+  void set_position_feedback(const std::optional<PositionFeedback>& feedback);
 
   void apply_controls(sim::Time now);
   void after_step();
@@ -95,6 +107,7 @@ class Quadrotor {
   QuadrotorParams params_;
   sim::BodyIndex body_;
   FlightCommand command_;
+  std::optional<PositionFeedback> position_feedback_;
   FlightControllerMemory memory_;
   RotorThrusts commanded_{};
   RotorThrusts thrusts_{};

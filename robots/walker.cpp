@@ -121,6 +121,7 @@ Walker::Walker(sim::World& world, const WalkerParams& params) : world_(world), p
   chassis.pose = sim::Pose{centre, orientation};
   chassis.surface = foot;
   chassis_ = world.add_body(chassis);
+  bodies_.push_back(chassis_);
 
   for (int leg = 0; leg < params.legs; ++leg) {
     const std::string prefix = params.name + "/leg" + std::to_string(leg);
@@ -144,6 +145,8 @@ Walker::Walker(sim::World& world, const WalkerParams& params) : world_(world), p
     leg_spec.pose = sim::Pose{hip - Eigen::Vector3d(0, 0, 0.5 * params.leg_length_m), orientation};
     leg_spec.surface = foot;
     const sim::BodyIndex leg_body = world.add_body(leg_spec);
+    bodies_.push_back(hip_body);
+    bodies_.push_back(leg_body);
 
     // ODE's hinge angle grows when body 1 turns positively about the axis relative to body 2,
     // so each axis is the opposite of the direction our convention turns the child in.

@@ -113,6 +113,8 @@ class Walker {
 
   const WalkerParams& params() const { return params_; }
   sim::BodyIndex chassis() const { return chassis_; }
+  // Every body of the walker: the chassis, then each leg's hip and leg link.
+  const std::vector<sim::BodyIndex>& bodies() const { return bodies_; }
   sim::BodyState chassis_state() const;
   std::vector<LegReading> legs() const;
   // Components "leg<i>/swing" and "leg<i>/lift", in leg order.
@@ -133,6 +135,7 @@ class Walker {
   sim::World& world_;
   WalkerParams params_;
   sim::BodyIndex chassis_;
+  std::vector<sim::BodyIndex> bodies_;
   std::vector<Joint> joints_;  // swing then lift of leg 0, then leg 1, ...
   std::optional<std::vector<Eigen::Vector2d>> direct_targets_;
   bool disabled_ = false;

@@ -99,8 +99,9 @@ dGeomID World::make_geom(const Shape& shape, dSpaceID space) {
   throw std::invalid_argument("unknown shape kind");
 }
 
-void World::register_geom(dGeomID geom, const Surface& surface) {
-  auto info = std::make_unique<GeomInfo>(GeomInfo{static_cast<std::uint32_t>(geom_info_.size()), surface});
+void World::register_geom(dGeomID geom, const Surface& surface, std::optional<BodyIndex> body,
+                          std::optional<std::size_t> obstacle) {
+  auto info = std::make_unique<GeomInfo>(GeomInfo{static_cast<std::uint32_t>(geom_info_.size()), surface, body, obstacle});
   dGeomSetData(geom, info.get());
   geom_info_.push_back(std::move(info));
 }
@@ -122,7 +123,7 @@ BodyIndex World::add_body(const BodySpec& spec) {
   dBodySetAngularVel(body, spec.angular_velocity.x(), spec.angular_velocity.y(), spec.angular_velocity.z());
   dGeomID geom = make_geom(s, body_space_);
   dGeomSetBody(geom, body);
-  register_geom(geom, spec.surface);
+  register_geom(geom, spec.surface, bodies_.size());
   bodies_.push_back(Body{spec.name, body, geom});
   return bodies_.size() - 1;
 }
@@ -133,7 +134,7 @@ void World::add_obstacle(const ObstacleSpec& spec) {
   const Eigen::Quaterniond q = spec.pose.orientation.normalized();
   const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
   dGeomSetQuaternion(geom, dq);
-  register_geom(geom, spec.surface);
+  register_geom(geom, spec.surface, std::nullopt, obstacles_++);
   static_geoms_.push_back(geom);
 }
 
@@ -165,11 +166,14 @@ void World::collide() {
     return kx < ky;
   });
   std::vector<dContact> contact(static_cast<std::size_t>(params_.max_contacts_per_pair));
+  obstacle_contacts_.clear();
   for (const auto& [a, b] : candidates.pairs) {
     const int n = dCollide(a, b, params_.max_contacts_per_pair, &contact[0].geom, sizeof(dContact));
     if (n <= 0) continue;
     const auto* sa = static_cast<const GeomInfo*>(dGeomGetData(a));
     const auto* sb = static_cast<const GeomInfo*>(dGeomGetData(b));
+    if (sa->body && sb->obstacle) obstacle_contacts_.push_back({*sa->body, *sb->obstacle, n});
+    if (sb->body && sa->obstacle) obstacle_contacts_.push_back({*sb->body, *sa->obstacle, n});
     const double mu = std::sqrt(sa->surface.friction * sb->surface.friction);
     const double bounce = std::max(sa->surface.restitution, sb->surface.restitution);
     for (int i = 0; i < n; ++i) {

@@ -95,6 +95,15 @@ class PhysicsDivergence : public NumericDivergence {
 
 using BodyIndex = std::size_t;
 
+// A body touching an obstacle (a geom added by World::add_obstacle, in the order added; the
+// ground plane is not an obstacle) in the last step: one entry per touching pair, in the order
+// the step generated its contacts. The robots' bump counts are read from these.
+struct ObstacleContact {
+  BodyIndex body = 0;
+  std::size_t obstacle = 0;
+  int points = 0;  // contact points ODE generated for the pair
+};
+
 // The seed of ODE's internal random (dRandSetSeed) for a world of scenario seed `seed`: the
 // first draw of the named stream "ode" (sim/random.hpp), so that every bit of the 64-bit seed
 // counts. ODE's generator is a 32-bit LCG (only the low 32 bits of its state matter), so the
@@ -123,6 +132,9 @@ class World {
   void add_force(BodyIndex i, const Eigen::Vector3d& force_world_n);
   void add_torque(BodyIndex i, const Eigen::Vector3d& torque_world_nm);
 
+  // The obstacle contacts of the last step (empty before the first).
+  const std::vector<ObstacleContact>& obstacle_contacts() const { return obstacle_contacts_; }
+
   // Feeds every body's pose and velocities, in body order, into `hash`.
   void hash_state(StateHash& hash) const;
 
@@ -139,9 +151,12 @@ class World {
   struct GeomInfo {
     std::uint32_t id;  // creation order: the stable key of the contact order
     Surface surface;
+    std::optional<BodyIndex> body;         // a body's geom
+    std::optional<std::size_t> obstacle;   // an obstacle's geom
   };
   dxGeom* make_geom(const Shape& shape, dxSpace* space);
-  void register_geom(dxGeom* geom, const Surface& surface);
+  void register_geom(dxGeom* geom, const Surface& surface, std::optional<BodyIndex> body = std::nullopt,
+                     std::optional<std::size_t> obstacle = std::nullopt);
   void collide();
   std::optional<std::string> first_non_finite_body() const;
   void check_divergence() const;
@@ -156,6 +171,8 @@ class World {
   std::vector<Body> bodies_;
   std::vector<std::unique_ptr<GeomInfo>> geom_info_;
   std::vector<dxGeom*> static_geoms_;
+  std::size_t obstacles_ = 0;
+  std::vector<ObstacleContact> obstacle_contacts_;
 };
 
 }  // namespace mite::sim

@@ -185,6 +185,7 @@ ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& proble
       continue;
     }
     const auto kind = robots::kind_from_name(robot.kind);  // nullopt for "body"
+    if (robot.kind != "body") robot.control = read_control(r);
     const robots::DeviceParams devices = robots::default_devices(kind.value_or(robots::RobotKind::rig));
     if (robot.kind == "body") {
       robot.body.name = robot.name;
@@ -203,9 +204,9 @@ ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& proble
       if (robot.walker.motor_gain_per_s * sim::to_seconds(c.physics.dt) > 1.0)
         problems.add(r.path() + "/walker/motor_gain_per_s", "motor gain x physics dt must be <= 1 (the position loop would overshoot every step)");
     } else if (robot.kind == "quadrotor") {
-      robot.quadrotor = read_quadrotor(r, robot.name, problems);
+      robot.quadrotor = read_quadrotor(r, robot.name, problems, robot.control);
     } else {
-      robot.rig = read_rig(r, robot.name, problems);
+      robot.rig = read_rig(r, robot.name, problems, robot.control);
     }
     // The drive train's efficiency is the kind's (docs/ROBOTS.md); a plain body keeps energy/'s neutral 1.
     energy::CostModel kind_prices;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace mite::scenarios {
 namespace {
 
@@ -37,11 +39,12 @@ robots::AxisGains read_axis_gains(ObjectReader o, const robots::AxisGains& fallb
 }
 
 // `parent`/waypoints: timed waypoints {t_s, position_m, yaw_deg, pitch_deg, roll_deg}, at least one.
-robots::WaypointPath read_waypoint_path(ObjectReader& parent, Problems& problems) {
+// `hint` ends the message of a missing path.
+robots::WaypointPath read_waypoint_path(ObjectReader& parent, Problems& problems, const std::string& hint = "") {
   robots::WaypointPath path;
   ArrayReader waypoints = parent.array("waypoints", 100000);
   if (parent.present() && waypoints.size() == 0)
-    problems.add(parent.path() + "/waypoints", "expected at least one waypoint {t_s, position_m, yaw_deg}");
+    problems.add(parent.path() + "/waypoints", "expected at least one waypoint {t_s, position_m, yaw_deg}" + hint);
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     ObjectReader w = waypoints.object(i);
     robots::Waypoint wp;
@@ -108,7 +111,11 @@ robots::WalkerParams read_walker(ObjectReader& robot, const std::string& name, P
   return w;
 }
 
-QuadrotorConfig read_quadrotor(ObjectReader& robot, const std::string& name, Problems& problems) {
+ControlMode read_control(ObjectReader& robot) {
+  return robot.choice("control", "script", {"script", "mission"}) == "mission" ? ControlMode::mission : ControlMode::script;
+}
+
+QuadrotorConfig read_quadrotor(ObjectReader& robot, const std::string& name, Problems& problems, ControlMode control) {
   const std::size_t before = problems.messages.size();
   QuadrotorConfig q;
   robots::QuadrotorParams& p = q.params;
@@ -143,6 +150,13 @@ QuadrotorConfig read_quadrotor(ObjectReader& robot, const std::string& name, Pro
   c.finish();
   add_field_problems(problems, robot.path(), before, p.validate());
 
+  if (control == ControlMode::mission) {
+    if (robot.has("command"))
+      problems.add(robot.path() + "/command", "a quadrotor with \"control\": \"mission\" is commanded by the mission; remove this key");
+    robot.object("command");  // known: reported above, not again as an unknown key
+    q.command = robots::PositionCommand{p.start_position_m, p.start_yaw_rad};
+    return q;
+  }
   ObjectReader cmd = robot.object("command");
   const std::string mode = cmd.choice("mode", "position", {"position", "attitude", "rates", "motors", "waypoints"});
   const double yaw = cmd.number("yaw_deg", p.start_yaw_rad / kDeg, Range::closed(-360.0, 360.0)) * kDeg;
@@ -169,12 +183,21 @@ QuadrotorConfig read_quadrotor(ObjectReader& robot, const std::string& name, Pro
   return q;
 }
 
-robots::RigParams read_rig(ObjectReader& robot, const std::string& name, Problems& problems) {
+robots::RigParams read_rig(ObjectReader& robot, const std::string& name, Problems& problems, ControlMode control) {
   const std::size_t before = problems.messages.size();
   robots::RigParams r;
   r.name = name;
   r.body_size_m = robot.vector3("body_size_m", r.body_size_m);
-  r.path = read_waypoint_path(robot, problems);
+  if (control == ControlMode::mission) {
+    if (robot.has("waypoints"))
+      problems.add(robot.path() + "/waypoints", "a rig with \"control\": \"mission\" follows the mission's commands, not waypoints; remove this key");
+    robot.array("waypoints", 100000);  // known: reported above, not again as an unknown key
+    const Eigen::Vector3d position = robot.vector3("position_m", Eigen::Vector3d::Zero(), Range::closed(-1e6, 1e6));
+    const double yaw = robot.number("yaw_deg", 0.0, Range::closed(-360.0, 360.0)) * kDeg;
+    r.start = sim::Pose{position, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))};
+  } else {
+    r.path = read_waypoint_path(robot, problems, " (or \"control\": \"mission\" to follow a mission's commands instead)");
+  }
   add_field_problems(problems, robot.path(), before, r.validate());
   return r;
 }

@@ -1,9 +1,43 @@
 #include "scenarios/run/robot_model.hpp"
 
-#include <variant>
+#include <stdexcept>
+
+#include "robots/bump_counter.hpp"
+#include "robots/goal_control.hpp"
 
 namespace mite::scenarios {
 namespace {
+
+// The mission side of a robot in mission control: the command it follows, the state it steers
+// on, and the goal that makes for this step. A hold keeps the feedback pose of the first step
+// after it (the start, before any command).
+class CommandFollower {
+ public:
+  void command(const MotionCommand& c) {
+    command_ = c;
+    hold_.reset();
+  }
+  void set_feedback(const estimate::EstimatedState& s) { feedback_ = s; }
+
+  robots::GoalFeedback feedback(const sim::BodyState& truth) const {
+    if (!feedback_) return {truth.pose.position, truth.linear_velocity, truth.pose.orientation.normalized()};
+    return {feedback_->position_m, feedback_->velocity_m_s, feedback_->world_from_body.normalized()};
+  }
+
+  robots::GroundGoal goal(const robots::GoalFeedback& feedback) {
+    if (!command_.hold) return {command_.goal_m, command_.speed_m_s, command_.yaw_rad};
+    if (!hold_)
+      hold_ = robots::GroundGoal{feedback.position_m.head<2>(), command_.speed_m_s,
+                                 command_.yaw_rad.value_or(robots::yaw_of(feedback.world_from_body))};
+    return *hold_;
+  }
+  bool holding() const { return command_.hold; }
+
+ private:
+  MotionCommand command_;  // hold, until the first command
+  std::optional<estimate::EstimatedState> feedback_;
+  std::optional<robots::GroundGoal> hold_;
+};
 
 // A plain rigid body: no actuators.
 class BodyModel final : public RobotModel {
@@ -21,51 +55,143 @@ class BodyModel final : public RobotModel {
 
 class WalkerModel final : public RobotModel {
  public:
-  WalkerModel(sim::World& world, const robots::WalkerParams& params) : walker_(world, params) {}
+  WalkerModel(sim::World& world, const robots::WalkerParams& params, ControlMode control)
+      : world_(world), walker_(world, params), mission_(control == ControlMode::mission), bumps_(walker_.bodies()) {
+    steering_params_.arrival_radius_m = 0.02;  // about half the body length
+  }
   sim::BodyIndex body() const override { return walker_.chassis(); }
-  void apply_controls(sim::Time t) override { walker_.apply_controls(t); }
-  void after_step() override { walker_.after_step(); }
+  void apply_controls(sim::Time t) override {
+    if (mission_) steer();
+    walker_.apply_controls(t);
+  }
+  void after_step() override {
+    walker_.after_step();
+    bumps_.after_step(world_);
+  }
   std::vector<robots::ActuatorWork> actuator_work() const override { return walker_.actuator_work(); }
   void disable() override { walker_.disable(); }
+  void command(const MotionCommand& c) override {
+    if (mission_) follower_.command(c);
+  }
+  void set_feedback(const estimate::EstimatedState& s) override {
+    if (mission_) follower_.set_feedback(s);
+  }
+  std::int64_t bumps() const override { return bumps_.bumps(); }
 
  private:
+  // Stands (legs vertical) while holding or arrived, else walks its gait with the stride
+  // differential that turns it towards the goal.
+  void steer() {
+    const robots::GoalFeedback feedback = follower_.feedback(walker_.chassis_state());
+    const robots::WalkerSteering s = robots::walker_steering(steering_params_, follower_.goal(feedback), feedback);
+    if (follower_.holding() || s.stand) {
+      walker_.set_joint_targets(std::vector<Eigen::Vector2d>(static_cast<std::size_t>(walker_.params().legs), Eigen::Vector2d::Zero()));
+      return;
+    }
+    walker_.clear_joint_targets();
+    walker_.set_gait(robots::steered_gait(steering_params_, base_gait_, s.turn));
+  }
+
+  sim::World& world_;
   robots::Walker walker_;
+  bool mission_;
+  std::vector<robots::LegGait> base_gait_ = walker_.params().gait;
+  robots::GoalControlParams steering_params_;
+  CommandFollower follower_;
+  robots::BumpCounter bumps_;
 };
 
 class QuadrotorModel final : public RobotModel {
  public:
-  QuadrotorModel(sim::World& world, const QuadrotorConfig& config) : quadrotor_(world, config.params) {
-    quadrotor_.command(config.command);
+  QuadrotorModel(sim::World& world, const QuadrotorConfig& config, ControlMode control)
+      : world_(world), quadrotor_(world, config.params), mission_(control == ControlMode::mission),
+        bumps_({quadrotor_.body()}) {
+    if (!mission_) quadrotor_.command(config.command);
+    reference_.position_m = config.params.start_position_m;
+    reference_.yaw_rad = config.params.start_yaw_rad;
   }
   sim::BodyIndex body() const override { return quadrotor_.body(); }
-  void apply_controls(sim::Time t) override { quadrotor_.apply_controls(t); }
-  void after_step() override { quadrotor_.after_step(); }
+  void apply_controls(sim::Time t) override {
+    if (mission_ && !quadrotor_.disabled()) steer();
+    quadrotor_.apply_controls(t);
+  }
+  void after_step() override {
+    quadrotor_.after_step();
+    bumps_.after_step(world_);
+  }
   std::vector<robots::ActuatorWork> actuator_work() const override { return quadrotor_.actuator_work(); }
   void disable() override { quadrotor_.disable(); }
+  void command(const MotionCommand& c) override {
+    if (mission_) follower_.command(c);
+  }
+  void set_feedback(const estimate::EstimatedState& s) override {
+    if (mission_) follower_.set_feedback(s);
+  }
+  std::int64_t bumps() const override { return bumps_.bumps(); }
 
  private:
+  // The reference moves towards the goal at the hover height it started at; the position loop
+  // follows it on the feedback state.
+  void steer() {
+    const robots::GoalFeedback feedback = follower_.feedback(quadrotor_.state().body);
+    const double dt_s = sim::to_seconds(world_.params().dt);
+    reference_ = robots::advance_reference(guidance_, reference_, follower_.goal(feedback), feedback,
+                                           quadrotor_.params().start_position_m.z(), dt_s);
+    quadrotor_.set_position_feedback(robots::PositionFeedback{feedback.position_m, feedback.velocity_m_s});
+    quadrotor_.command(robots::PositionCommand{reference_.position_m, reference_.yaw_rad, reference_.velocity_m_s});
+  }
+
+  sim::World& world_;
   robots::Quadrotor quadrotor_;
+  bool mission_;
+  robots::GoalControlParams guidance_;
+  robots::FlightReference reference_;
+  CommandFollower follower_;
+  robots::BumpCounter bumps_;
 };
 
 class RigModel final : public RobotModel {
  public:
-  RigModel(sim::World& world, const robots::RigParams& params) : rig_(world, params) {}
+  RigModel(sim::World& world, const robots::RigParams& params)
+      : world_(world), rig_(world, params), bumps_({rig_.body()}) {}
   sim::BodyIndex body() const override { return rig_.body(); }
-  void apply_controls(sim::Time t) override { rig_.apply_controls(t); }
-  void after_step() override {}
+  void apply_controls(sim::Time t) override {
+    if (rig_.commanded() && !rig_.disabled()) {
+      const robots::GoalFeedback feedback = follower_.feedback(rig_.state());
+      rig_.set_twist(robots::rig_twist(drive_, follower_.goal(feedback), feedback, rig_.params().start->position.z()));
+    }
+    rig_.apply_controls(t);
+  }
+  void after_step() override { bumps_.after_step(world_); }
   std::vector<robots::ActuatorWork> actuator_work() const override { return {}; }
   void disable() override { rig_.disable(); }
+  void command(const MotionCommand& c) override {
+    if (rig_.commanded()) follower_.command(c);
+  }
+  void set_feedback(const estimate::EstimatedState& s) override {
+    if (rig_.commanded()) follower_.set_feedback(s);
+  }
+  std::int64_t bumps() const override { return bumps_.bumps(); }
 
  private:
+  sim::World& world_;
   robots::Rig rig_;
+  robots::GoalControlParams drive_;
+  CommandFollower follower_;
+  robots::BumpCounter bumps_;
 };
 
 }  // namespace
 
 std::unique_ptr<RobotModel> make_robot_model(sim::World& world, const RobotConfig& config) {
-  if (config.kind == "walker") return std::make_unique<WalkerModel>(world, config.walker);
-  if (config.kind == "quadrotor") return std::make_unique<QuadrotorModel>(world, config.quadrotor);
-  if (config.kind == "rig") return std::make_unique<RigModel>(world, config.rig);
+  if (config.kind == "walker") return std::make_unique<WalkerModel>(world, config.walker, config.control);
+  if (config.kind == "quadrotor") return std::make_unique<QuadrotorModel>(world, config.quadrotor, config.control);
+  if (config.kind == "rig") {
+    if ((config.control == ControlMode::mission) != config.rig.start.has_value())
+      throw std::invalid_argument("rig '" + config.name + "': a rig in mission control needs a start pose and no path, "
+                                  "a scripted one a path and no start pose");
+    return std::make_unique<RigModel>(world, config.rig);
+  }
   return std::make_unique<BodyModel>(world, config.body);
 }
 
