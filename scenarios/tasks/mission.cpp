@@ -55,15 +55,15 @@ class MissionTask : public Task {
     start(c);
     if (phase_ == Phase::ended || !estimator_) return;
     ops_ += estimator_->add_imu(navigate::InertialSample{s.time, s.specific_force_m_s2, s.angular_rate_rad_s}, gravity);
-    c.set_feedback(estimator_->current());
-    history_.push_back(estimator_->current());
+    c.set_feedback(feedback(c));
+    history_.push_back(feedback(c));
     while (!history_.empty() && history_.front().time < s.time - sim::from_seconds(m_.estimator_buffer_s)) history_.pop_front();
   }
 
   void on_pose(TaskContext& c, sim::Time measured_at, const Eigen::Isometry3d& world_from_body) override {
     if (phase_ == Phase::ended || !estimator_) return;
-    ops_ += estimator_->correct(measured_at, world_from_body);
-    c.set_feedback(estimator_->current());
+    ops_ += estimator_->correct(measured_at, m_.ground_robot ? on_floor(world_from_body, floor_height_m_) : world_from_body);
+    c.set_feedback(feedback(c));
   }
 
   void on_answer(TaskContext&, const ClassAnswer& answer) override {
@@ -105,6 +105,7 @@ class MissionTask : public Task {
   void start(TaskContext& c) {
     if (context_) return;
     context_ = &c;
+    floor_height_m_ = c.body_state().pose.position.z();
     if (m_.state_source == StateSource::estimate)
       estimator_.emplace(true_state(c.body_state()), estimate::EstimatorParams{m_.estimator_buffer_s, m_.velocity_gain});
   }
@@ -115,8 +116,10 @@ class MissionTask : public Task {
 
   // The state the controllers act on: the estimate, or (state_source "truth") the true state,
   // which the robot's controllers read at every step when no feedback is set.
+  // A ground robot's estimate is held to the floor.
   estimate::EstimatedState feedback(const TaskContext& c) const {
-    return estimator_ ? estimator_->current() : true_state(c.body_state());
+    if (!estimator_) return true_state(c.body_state());
+    return m_.ground_robot ? on_floor(estimator_->current(), floor_height_m_) : estimator_->current();
   }
 
   // The estimated state at (or just before) a frame's time, for a card seen in that frame.
@@ -129,10 +132,17 @@ class MissionTask : public Task {
   void take_answers() {
     const estimate::EstimatedState now = feedback(*context_);
     for (const ClassAnswer& a : answers_) {
+      // A card cut by the image's border shows less than its width: its distance would be wrong.
+      if (a.u_min <= 0 || a.v_min <= 0 || a.u_max >= m_.camera_width - 1 || a.v_max >= m_.camera_height - 1) continue;
       const estimate::EstimatedState then = estimator_ ? state_at(a.frame_time, now) : now;
       const explore::CardFix fix = explore::locate_card(ground_camera(m_), world_from_optical(world_from_body(then), context_->camera_mount()),
                                                         explore::PixelBox{a.u_min, a.v_min, a.u_max, a.v_max}, m_.card_width_m);
       ops_ += fix.ops;
+      // A card partly hidden looks smaller, hence farther: a fix beyond the camera's mapping
+      // range or outside the arena is not trusted.
+      const Eigen::Vector2d at = fix.position_m.head<2>();
+      if (fix.distance_m > m_.camera_range_m || (at.array() < m_.arena_min_m.array()).any() || (at.array() > m_.arena_max_m.array()).any())
+        continue;
       const explore::FinderStep step = explore::add_sighting(
           finder_, explore::Sighting{a.frame_time, a.class_id, a.confidence, fix.position_m},
           explore::FinderParams{m_.frames_to_confirm, m_.min_confidence, m_.merge_radius_m});
@@ -268,6 +278,7 @@ class MissionTask : public Task {
   std::optional<Eigen::Vector2d> back_off_goal_;
   sim::Time back_off_until_ = 0;
   int periods_since_plan_ = 0;
+  double floor_height_m_ = 0;  // a ground robot's height at the start
   Phase phase_ = Phase::search;
   sim::OpCounts ops_;  // counted since the last charge
   TaskContext* context_ = nullptr;

@@ -93,6 +93,11 @@ void link_mission(TaskConfig& task, const RobotConfig& robot, const std::string&
   MissionConfig& m = std::any_cast<MissionConfig&>(task.settings);
   if (task.policy != energy::PlacementPolicy::onboard)
     problems.add(path + "/placement", "a mission decides on board: expected \"onboard\"");
+  if (robot.kind == "body")
+    problems.add(path + "/kind", "a plain body cannot move on its own: a mission needs a rig, a quadrotor or a walker");
+  else if (robot.control != ControlMode::mission)
+    problems.add(path + "/kind", "the robot follows its script: set its \"control\" to \"mission\" for the mission to steer it");
+  m.ground_robot = robot.kind == "rig" || robot.kind == "walker";
   const auto has_kind = [&](const std::string& kind) {
     return std::any_of(robot.tasks.begin(), robot.tasks.end(), [&](const TaskConfig& t) { return t.kind == kind; });
   };

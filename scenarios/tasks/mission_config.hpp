@@ -58,6 +58,7 @@ struct MissionConfig {
   double fx = 0, fy = 0, cx = 0, cy = 0;
   std::vector<sim::ObstacleSpec> obstacles;
   std::vector<MissionCard> cards;
+  bool ground_robot = false;  // a rig or a walker: its estimate is held to the floor (mission_geometry.hpp)
 };
 
 struct TaskReadContext;
@@ -67,7 +68,7 @@ struct TaskReadContext;
 MissionConfig read_mission(ObjectReader& task, TaskReadContext& context);
 // Checks the mission against the robot's other tasks and devices: the targets are classes of
 // the classify task's dataset, an estimate needs visual odometry and an IMU, the mission runs
-// on board. `path` is the mission task's JSON pointer.
+// on board, and the robot takes the mission's commands ("control": "mission"). `path` is the mission task's JSON pointer.
 void link_mission(TaskConfig& mission, const RobotConfig& robot, const std::string& path, Problems& problems);
 
 }  // namespace mite::scenarios

@@ -23,6 +23,21 @@ double ground_yaw(const Eigen::Quaterniond& world_from_body) {
   return std::atan2(forward.y(), forward.x());
 }
 
+estimate::EstimatedState on_floor(const estimate::EstimatedState& state, double floor_height_m) {
+  estimate::EstimatedState level = state;
+  level.position_m.z() = floor_height_m;
+  level.velocity_m_s.z() = 0.0;
+  level.world_from_body = Eigen::Quaterniond(Eigen::AngleAxisd(ground_yaw(state.world_from_body), Eigen::Vector3d::UnitZ()));
+  return level;
+}
+
+Eigen::Isometry3d on_floor(const Eigen::Isometry3d& world_from_body, double floor_height_m) {
+  Eigen::Isometry3d level = Eigen::Isometry3d::Identity();
+  level.rotate(Eigen::AngleAxisd(ground_yaw(Eigen::Quaterniond(world_from_body.rotation())), Eigen::Vector3d::UnitZ()));
+  level.translation() << world_from_body.translation().x(), world_from_body.translation().y(), floor_height_m;
+  return level;
+}
+
 explore::GroundCamera ground_camera(const MissionConfig& m) {
   return {m.camera_width, m.camera_height, m.fx, m.fy, m.cx, m.cy, m.camera_range_m};
 }

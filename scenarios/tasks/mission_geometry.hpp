@@ -20,6 +20,12 @@ Eigen::Isometry3d world_from_optical(const Eigen::Isometry3d& world_from_body, c
 // The body's heading on the ground plane (yaw of its +x axis).
 double ground_yaw(const Eigen::Quaterniond& world_from_body);
 
+// A ground robot (rig, walker) knows it moves on the flat floor: its estimate, held to the floor
+// plane (the height it started at, level, no vertical velocity), keeps only x, y and heading.
+// Without this a drift of the estimate's height would steer a kinematic rig into the ground.
+estimate::EstimatedState on_floor(const estimate::EstimatedState& state, double floor_height_m);
+Eigen::Isometry3d on_floor(const Eigen::Isometry3d& world_from_body, double floor_height_m);
+
 explore::GroundCamera ground_camera(const MissionConfig& mission);
 explore::GridSpec grid_spec(const MissionConfig& mission);
 // Each obstacle's outline on the ground: boxes by their x-y extents and yaw, round shapes by
