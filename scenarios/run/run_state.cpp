@@ -75,6 +75,21 @@ std::vector<double> TaskHost::energy_spent_by_category_j() const {
 
 std::optional<sim::Time> TaskHost::depleted_at() const { return robot_.account->depleted_at(); }
 
+void TaskHost::share_card(const SharedCard& card) {
+  energy::TaskWork message;
+  message.input_bits = kSharedCardBits;
+  message.output_bits = kSharedCardBits;
+  RunState* run = &run_;
+  const RobotRun* sender = &robot_;
+  robot_.share.invoke(run_.scheduler, message, robot_.resources(run_.config->base_station), [this] { reschedule_depletion(run_, robot_); },
+                      [run, sender, card](energy::Placement, sim::Time, bool delivered) {
+                        if (!delivered) return;
+                        for (auto& other : run->robots)
+                          if (&other != sender && other.alive)
+                            for (auto& slot : other.task_slots) slot.task->on_shared_card(*slot.host, card);
+                      });
+}
+
 void TaskHost::done() {
   if (done_ || !robot_.task_slots[index_].kind->ends_run) return;
   done_ = true;

@@ -65,6 +65,7 @@ void on_depleted(RunState& run, RobotRun& robot, sim::Time at) {
   run.trace.record(at, robot.config->name, "depleted", {sim::to_seconds(at)});
   for (auto id : robot.task_processes) run.scheduler.stop_process(id);
   for (auto& task : robot.tasks) task.cancel_pending(run.scheduler);
+  robot.share.cancel_pending(run.scheduler);
   for (auto& slot : robot.task_slots) slot.host->done();  // a mission ends at depletion
 }
 

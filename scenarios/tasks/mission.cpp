@@ -70,6 +70,15 @@ class MissionTask : public Task {
     if (phase_ != Phase::ended) answers_.push_back(answer);
   }
 
+  // A teammate's find: the robot counts its target as found (and stops searching for it).
+  void on_shared_card(TaskContext& c, const SharedCard& card) override {
+    if (phase_ == Phase::ended) return;
+    log_.received.push_back({card.from, card.class_id, card.found_at, c.now()});
+    for (std::size_t i = 0; i < m_.targets.size(); ++i)
+      if (m_.targets[i] == card.class_id) target_found_[i] = true;
+    c.record("received", {static_cast<double>(card.class_id), card.position_m.x(), card.position_m.y()});
+  }
+
   void run(TaskContext& c) override {
     start(c);
     if (phase_ == Phase::ended) return;
@@ -153,6 +162,8 @@ class MissionTask : public Task {
                                  step.newly_found->position_m.y()});
       for (std::size_t i = 0; i < m_.targets.size(); ++i)
         if (m_.targets[i] == step.newly_found->class_id) target_found_[i] = true;
+      if (m_.share_finds)
+        context_->share_card({context_->robot_name(), step.newly_found->time, step.newly_found->class_id, step.newly_found->position_m});
     }
     answers_.clear();
   }
@@ -205,7 +216,7 @@ class MissionTask : public Task {
     if (phase_ == Phase::returning) {
       path_ = home.path.found ? home.path.waypoints_m : std::vector<Eigen::Vector2d>{m_.home_m};
     } else if (path_.empty() || ++periods_since_plan_ >= kReplanPeriods) {
-      const explore::GoalResult goal = explore::next_frontier_goal(map_, here, frontier_);
+      const explore::GoalResult goal = frontier_goal(here);
       ops_ += goal.ops;
       ++log_.replans;
       periods_since_plan_ = 0;
@@ -223,6 +234,26 @@ class MissionTask : public Task {
       command.goal_m = path_.front();
     }
     send(c, command);
+  }
+
+  // The nearest frontier in the robot's own strip of the arena (the others' strips are taken
+  // as seen), or anywhere once its strip has none. Counting: one elementwise op per cell masked.
+  explore::GoalResult frontier_goal(const Eigen::Vector2d& here) {
+    if (m_.sectors > 1) {
+      explore::GridMap own = map_;
+      const double width = (m_.arena_max_m.x() - m_.arena_min_m.x()) / m_.sectors;
+      const double lo = m_.arena_min_m.x() + width * m_.sector, hi = lo + width;
+      for (int row = 0; row < own.rows; ++row)
+        for (int col = 0; col < own.cols; ++col) {
+          const double x = explore::cell_centre(own, {col, row}).x();
+          if (x < lo || x >= hi) own.seen[static_cast<std::size_t>(row * own.cols + col)] = 1;
+        }
+      ops_.elementwise_ops += static_cast<std::int64_t>(own.cells.size());
+      explore::GoalResult goal = explore::next_frontier_goal(own, here, frontier_);
+      if (goal.goal_m) return goal;  // its counts are added by the caller
+      ops_ += goal.ops;               // the search that found none in the strip
+    }
+    return explore::next_frontier_goal(map_, here, frontier_);
   }
 
   // This period's decision is charged as one on-board computation; the robot acts on it when

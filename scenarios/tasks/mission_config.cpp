@@ -71,6 +71,13 @@ MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
   m.back_off_m = bump.number("back_off_m", m.back_off_m, Range::left_open(0.0, 10.0));
   m.bump_radius_m = bump.number("radius_m", m.bump_radius_m, Range::left_open(0.0, 10.0));
   bump.finish();
+  ObjectReader swarm = t.object("swarm");
+  m.share_finds = swarm.boolean("share_finds", m.share_finds);
+  m.sectors = static_cast<int>(swarm.integer("sectors", m.sectors, 1, 64));
+  m.sector = static_cast<int>(swarm.integer("sector", m.sector, 0, 63));
+  if (m.sector >= m.sectors)
+    problems.add(path + "/swarm/sector", "expected below /swarm/sectors (" + std::to_string(m.sectors) + "), got " + std::to_string(m.sector));
+  swarm.finish();
   ObjectReader estimator = t.object("estimator");
   m.estimator_buffer_s = estimator.number("buffer_s", m.estimator_buffer_s, Range::left_open(0.0, 600.0));
   m.velocity_gain = estimator.number("velocity_gain", m.velocity_gain, Range::closed(0.0, 1.0));

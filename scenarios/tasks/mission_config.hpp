@@ -50,6 +50,10 @@ struct MissionConfig {
   double min_goal_distance_m = 0.3;  // frontier cells nearer than this are not goals
   double back_off_m = 0.1;         // map "bump": how far the robot backs off after a contact
   double bump_radius_m = 0.1;      // and how much of the map ahead it marks blocked
+  // A swarm (/swarm): send each find to the other robots through the base station, and explore
+  // strip `sector` of `sectors` equal strips of the arena along x first.
+  bool share_finds = false;
+  int sector = 0, sectors = 1;
   double estimator_buffer_s = 5.0;
   double velocity_gain = 0.5;
   // From the rest of the scenario: the robot's camera (coverage footprint, card bearing), the

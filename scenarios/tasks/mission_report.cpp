@@ -94,6 +94,10 @@ json mission_json(const MissionConfig& m, const MissionLog& log) {
     total += log.energy_by_category_j[i];
   }
   const bool all_found = found_targets == static_cast<std::int64_t>(m.targets.size());
+  json received = json::array();
+  for (const auto& r : log.received)
+    received.push_back({{"from", r.from}, {"class", class_name(m, r.class_id)}, {"found_at_s", sim::to_seconds(r.found_at)},
+                        {"received_at_s", sim::to_seconds(r.received_at)}});
   json obstacles = json::array();
   for (const auto& o : m.obstacles)
     obstacles.push_back({{"name", o.name}, {"kind", o.shape.kind == sim::ShapeKind::box ? "box" : "round"},
@@ -111,6 +115,7 @@ json mission_json(const MissionConfig& m, const MissionLog& log) {
       {"targets_total", m.targets.size()},
       {"false_finds", false_finds},
       {"finds", finds},
+      {"cards_received", received},
       {"return", {{"reason", log.return_reason.empty() ? json(nullptr) : json(log.return_reason)},
                   {"at_s", log.return_at ? json(sim::to_seconds(*log.return_at)) : json(nullptr)}}},
       {"distance_m", log.distance_m},

@@ -27,6 +27,12 @@ struct MissionLog {
   std::optional<sim::Time> return_at;
   std::optional<Eigen::Vector2d> battery_low_at_m;  // true position where the battery rule fired
   std::vector<explore::FoundCard> found;            // every confirmed card, any class
+  struct Received {
+    std::string from;
+    int class_id = -1;
+    sim::Time found_at = 0, received_at = 0;
+  };
+  std::vector<Received> received;  // cards the other robots shared (a swarm)
   double distance_m = 0;            // true, travelled
   double estimated_distance_m = 0;  // as the robot measured it (its energy per metre)
   std::int64_t collisions = 0;

@@ -43,6 +43,17 @@ struct ClassAnswer {
   int u_min = 0, v_min = 0, u_max = 0, v_max = 0;
 };
 
+// A card one robot found, as another receives it from the base station (a swarm's mission).
+struct SharedCard {
+  std::string from;  // the robot that found it
+  sim::Time found_at = 0;
+  int class_id = -1;
+  Eigen::Vector3d position_m{0, 0, 0};  // in the finder's estimated frame
+};
+// A shared card on the air: the class (8 bits), the position (3 x 32-bit floats), the time
+// (64 bits) and the sender (8 bits).
+constexpr std::int64_t kSharedCardBits = 8 + 3 * 32 + 64 + 8;
+
 // What a task may see and do while it runs. One per task, alive for the whole run, so a result
 // callback may keep it.
 class TaskContext {
@@ -83,6 +94,12 @@ class TaskContext {
   virtual double battery_left_j() const = 0;
   virtual std::vector<double> energy_spent_by_category_j() const = 0;
   virtual std::optional<sim::Time> depleted_at() const = 0;
+  // Sends `card` to every other robot through the base station: up on this robot's radio, the
+  // base station's broadcast down (kSharedCardBits each way, charged to this robot as an
+  // offloaded invocation of component radio/share; on a shared channel both wait for their
+  // slots). The other robots' tasks receive it (Task::on_shared_card) when it is delivered, and
+  // not if it is lost.
+  virtual void share_card(const SharedCard& card) = 0;
   // This task is done (a mission ended): the run ends when every task of a kind that
   // `ends_run` said so.
   virtual void done() = 0;
@@ -115,6 +132,8 @@ class Task {
   // Another task of the robot delivered a result (TaskContext::deliver_pose, deliver_answer).
   virtual void on_pose(TaskContext&, sim::Time /*measured_at*/, const Eigen::Isometry3d& /*world_from_body*/) {}
   virtual void on_answer(TaskContext&, const ClassAnswer&) {}
+  // Another robot's card arrived (TaskContext::share_card).
+  virtual void on_shared_card(TaskContext&, const SharedCard&) {}
   // Its row in report.json's robots[].SECTION (TaskKind::report_section); null for none.
   virtual nlohmann::json report(TaskOutputs&) const { return nullptr; }
 };

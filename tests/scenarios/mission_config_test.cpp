@@ -30,6 +30,7 @@ TEST(MissionConfig, EveryBadMissionKeyIsRefusedWithItsPathAndWritesNothing) {
       {m + "/estimator/velocity_gain=2", m + "/estimator/velocity_gain: expected a number in [0, 1]"},
       {m + "/bump/radius_m=0", m + "/bump/radius_m: expected a number in (0, 10]"},
       {m + "/homme_m=[0, 0]", m + "/homme_m: unknown key"},
+      {m + "/swarm/sector=2", m + "/swarm/sector: expected below /swarm/sectors (1), got 2"},
       {"/robots/0/control=\"script\"", m + "/kind: the robot follows its script"},
       {"/robots/0/imu/enabled=false", m + "/state_source: \"estimate\" needs the robot's IMU"},
   };
