@@ -36,6 +36,9 @@ enum class Phase { search, returning, ended };
 constexpr sim::Time kBackOffTimeout = 2 * sim::kSecond;
 // The frontier goal is chosen again at least this often (the map keeps changing under it).
 constexpr int kReplanPeriods = 10;
+// Per classifier answer: 4 comparisons (box against the image border) + 2 (the fix's range,
+// inside the arena as one vector test each side), counted whether or not it is kept.
+constexpr std::int64_t kSightingFilterComparisons = 6;
 
 class MissionTask : public Task {
  public:
@@ -142,6 +145,7 @@ class MissionTask : public Task {
     const estimate::EstimatedState now = feedback(*context_);
     for (const ClassAnswer& a : answers_) {
       // A card cut by the image's border shows less than its width: its distance would be wrong.
+      ops_.comparisons += kSightingFilterComparisons;
       if (a.u_min <= 0 || a.v_min <= 0 || a.u_max >= m_.camera_width - 1 || a.v_max >= m_.camera_height - 1) continue;
       const estimate::EstimatedState then = estimator_ ? state_at(a.frame_time, now) : now;
       const explore::CardFix fix = explore::locate_card(ground_camera(m_), world_from_optical(world_from_body(then), context_->camera_mount()),
