@@ -39,6 +39,9 @@ constexpr int kReplanPeriods = 10;
 // Per classifier answer: 4 comparisons (box against the image border) + 2 (the fix's range,
 // inside the arena as one vector test each side), counted whether or not it is kept.
 constexpr std::int64_t kSightingFilterComparisons = 6;
+// An inspection gives up after this long, and dwells this many periods once there.
+constexpr sim::Time kInspectionTimeout = 15 * sim::kSecond;
+constexpr int kInspectionDwellPeriods = 15;
 
 class MissionTask : public Task {
  public:
@@ -156,6 +159,7 @@ class MissionTask : public Task {
       const Eigen::Vector2d at = fix.position_m.head<2>();
       if (fix.distance_m > m_.camera_range_m || (at.array() < m_.arena_min_m.array()).any() || (at.array() > m_.arena_max_m.array()).any())
         continue;
+      consider_inspection(then.position_m.head<2>(), at);
       const explore::FinderStep step = explore::add_sighting(
           finder_, explore::Sighting{a.frame_time, a.class_id, a.confidence, fix.position_m},
           explore::FinderParams{m_.frames_to_confirm, m_.min_confidence, m_.merge_radius_m});
@@ -217,6 +221,7 @@ class MissionTask : public Task {
       return;
     }
     back_off_goal_.reset();
+    if (phase_ == Phase::search && inspection_ && inspect(c, here, command)) return;
     if (phase_ == Phase::returning) {
       path_ = home.path.found ? home.path.waypoints_m : std::vector<Eigen::Vector2d>{m_.home_m};
     } else if (path_.empty() || ++periods_since_plan_ >= kReplanPeriods) {
@@ -238,6 +243,47 @@ class MissionTask : public Task {
       command.goal_m = path_.front();
     }
     send(c, command);
+  }
+
+  // A card-like sighting not near a confirmed card or one looked at already: go and look at it
+  // from inspect_m in front, facing it, so that the classifier sees it large and square on.
+  void consider_inspection(const Eigen::Vector2d& robot, const Eigen::Vector2d& card) {
+    if (m_.inspect_m <= 0 || inspection_ || phase_ != Phase::search) return;
+    const auto near = [&](const Eigen::Vector2d& p) { return (p - card).norm() <= m_.merge_radius_m; };
+    if (std::any_of(inspected_.begin(), inspected_.end(), near)) return;
+    for (const auto& f : finder_.found)
+      if (near(f.position_m.head<2>())) return;
+    const Eigen::Vector2d away = robot - card;
+    if (away.norm() < 1e-6) return;
+    const Eigen::Vector2d standoff = card + away.normalized() * m_.inspect_m;
+    const explore::PlanResult plan = explore::plan_path(map_, robot, standoff, frontier_.planner);
+    ops_ += plan.ops;
+    if (!plan.path.found) {
+      inspected_.push_back(card);  // no way there: not again
+      return;
+    }
+    inspection_ = Inspection{card, context_->now() + kInspectionTimeout, kInspectionDwellPeriods};
+    path_ = plan.path.waypoints_m;
+  }
+
+  // Follows the path to the inspection point facing the card, then dwells there; true while it
+  // commands the robot.
+  bool inspect(TaskContext& c, const Eigen::Vector2d& here, MotionCommand& command) {
+    Inspection& in = *inspection_;
+    const bool arrived = path_.size() <= 1 && (path_.empty() || (path_.front() - here).norm() <= m_.goal_tolerance_m);
+    if (c.now() > in.until || (arrived && --in.dwell_periods <= 0)) {
+      inspected_.push_back(in.card);
+      inspection_.reset();
+      path_.clear();
+      return false;
+    }
+    while (path_.size() > 1 && (path_.front() - here).norm() <= m_.goal_tolerance_m) path_.erase(path_.begin());
+    command.hold = false;
+    command.goal_m = path_.empty() ? here : path_.front();
+    const Eigen::Vector2d to_card = in.card - here;
+    command.yaw_rad = std::atan2(to_card.y(), to_card.x());
+    send(c, command);
+    return true;
   }
 
   // The nearest frontier in the robot's own strip of the arena (the others' strips are taken
@@ -311,6 +357,13 @@ class MissionTask : public Task {
   std::vector<ClassAnswer> answers_;              // delivered since the last period
   std::vector<Eigen::Vector2d> path_;             // the waypoints still ahead
   std::optional<Eigen::Vector2d> back_off_goal_;
+  struct Inspection {
+    Eigen::Vector2d card;
+    sim::Time until = 0;
+    int dwell_periods = 0;
+  };
+  std::optional<Inspection> inspection_;    // a sighting being looked at
+  std::vector<Eigen::Vector2d> inspected_;  // sightings looked at (or out of reach)
   sim::Time back_off_until_ = 0;
   int periods_since_plan_ = 0;
   double floor_height_m_ = 0;  // a ground robot's height at the start

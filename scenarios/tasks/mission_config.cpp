@@ -57,6 +57,7 @@ MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
   m.camera_range_m = t.number("camera_range_m", m.camera_range_m, Range::left_open(0.0, 1000.0));
   m.min_cluster_cells = static_cast<int>(t.integer("min_cluster_cells", m.min_cluster_cells, 1, 1'000'000));
   m.min_goal_distance_m = t.number("min_goal_distance_m", m.min_goal_distance_m, Range::closed(0.0, 100.0));
+  m.inspect_m = t.number("inspect_m", m.inspect_m, Range::closed(0.0, 10.0));
 
   ObjectReader finder = t.object("finder");
   m.frames_to_confirm = static_cast<int>(finder.integer("frames_to_confirm", m.frames_to_confirm, 1, 1000));

@@ -48,6 +48,7 @@ struct MissionConfig {
   double min_energy_per_m_j = 0.0;
   int min_cluster_cells = 3;
   double min_goal_distance_m = 0.3;  // frontier cells nearer than this are not goals
+  double inspect_m = 0.0;            // look at a new sighting from this far in front of it (0: never)
   double back_off_m = 0.1;         // map "bump": how far the robot backs off after a contact
   double bump_radius_m = 0.1;      // and how much of the map ahead it marks blocked
   // A swarm (/swarm): send each find to the other robots through the base station, and explore

@@ -128,6 +128,19 @@ TEST(MissionRun, OffloadedVisualOdometrySteersOnLatePosesAndCostsTheMission) {
   EXPECT_GT(offload.mission["energy_j"]["by_category"]["radio"].get<double>(), 0.0);
 }
 
+// With inspect_m the robot goes to look at what it glimpsed: the classifier gets more answers on
+// the cards (with the truth as state source, so the path changes only by the inspections).
+TEST(MissionRun, InspectingASightingGivesTheClassifierMoreViewsOfTheCards) {
+  const auto answers = [](const MissionRunResult& r) {
+    return r.report["robots"][0]["classification"][0]["frames_classified"].get<std::int64_t>();
+  };
+  const MissionRunResult passing = run_explore({kMission + "/state_source=\"truth\""});
+  const MissionRunResult looking = run_explore({kMission + "/state_source=\"truth\"", kMission + "/inspect_m=0.45"});
+  ASSERT_FALSE(looking.mission.is_null());
+  EXPECT_GT(answers(looking), answers(passing));  // seed 9: 238 -> 273
+  EXPECT_EQ(looking.mission["end"], "home");
+}
+
 // A sweep of missions (placement x seed) gives the same results at -j 1 and -j 2.
 TEST(MissionRun, ASweepOfMissionsIsTheSameAtOneAndTwoJobs) {
   const std::string dir = mite::testing::make_temp_dir("mission_sweep");
