@@ -193,7 +193,8 @@ class Simulation:
 
     @property
     def done(self):
-        return self._core.now_ns >= self._core.duration_ns
+        """True at the scenario's duration, or once every mission has ended (nothing more happens)."""
+        return self._core.ended
 
     @property
     def trace_hash(self):

@@ -37,6 +37,7 @@ void Simulation::advance_until(std::int64_t t_ns) {
 }
 
 std::int64_t Simulation::now_ns() const { return run_->now(); }
+bool Simulation::ended() const { return run_->ended(); }
 
 std::uint64_t Simulation::trace_hash() const { return run_->state().trace.hash(); }
 

@@ -39,6 +39,7 @@ class Simulation {
   void advance_until(std::int64_t t_ns);
   std::int64_t now_ns() const;
   std::int64_t duration_ns() const { return config_.duration; }
+  bool ended() const;
   std::uint64_t trace_hash() const;  // of everything recorded so far
   // Runs to the end, books, writes the outputs and returns report.json's content.
   nlohmann::json finish();

@@ -118,6 +118,7 @@ void add_simulation_bindings(py::module_& m) {
       .def("finish", &finish)
       .def_property_readonly("now_ns", &Simulation::now_ns)
       .def_property_readonly("duration_ns", &Simulation::duration_ns)
+      .def_property_readonly("ended", &Simulation::ended)
       .def_property_readonly("trace_hash", &Simulation::trace_hash)
       .def_property_readonly("robot_count", &Simulation::robot_count)
       .def("robot_name", &Simulation::robot_name, py::arg("robot"))

@@ -18,6 +18,19 @@ def test_stepping_in_pieces_gives_the_golden_hash():
     assert sim.finish()["trace_hash"] == golden_hash("camera_rig")
 
 
+def test_a_stepped_mission_stops_where_its_mission_ends():
+    # explore.json's mission ends at home before the scenario's duration; stepping on after
+    # that must not run the world on (the CLI's run stops there too).
+    sim = mite.Simulation(example("explore"))
+    while not sim.done:
+        sim.step(0.25)
+    assert sim.time < sim.duration
+    ended_at = sim.time
+    sim.step(1.0)
+    assert sim.time == ended_at
+    assert sim.finish()["trace_hash"] == golden_hash("explore")
+
+
 def test_two_simulations_stepped_alternately_give_their_own_hashes():
     # tumble's boxes make ODE draw from its process-wide random state (sim/world.cpp saves and
     # restores it per world); explore_quadrotor renders and reads its IMU.

@@ -70,6 +70,8 @@ void on_depleted(RunState& run, RobotRun& robot, sim::Time at) {
   run.trace.record(at, robot.config->name, "depleted", {sim::to_seconds(at)});
   for (auto id : robot.task_processes) run.scheduler.stop_process(id);
   for (auto& task : robot.tasks) task.cancel_pending(run.scheduler);
+  robot.share.cancel_pending(run.scheduler);
+  for (auto& slot : robot.task_slots) slot.host->done();  // a mission ends at depletion
 }
 
 // Every task gets its kind's run state and its view of the run; periodic ones get a process,
@@ -82,6 +84,7 @@ void start_tasks(RunState& run, RobotRun& robot) {
   for (std::size_t i = 0; i < configs.size(); ++i) {
     const TaskKind& kind = task_kind(configs[i].kind);
     robot.task_slots.push_back(TaskSlot{&kind, kind.make(configs[i]), std::make_unique<TaskHost>(run, robot, i)});
+    run.tasks_to_finish += kind.ends_run;
   }
   for (std::size_t i = 0; i < configs.size(); ++i) {
     TaskSlot* slot = &robot.task_slots[i];
@@ -118,7 +121,7 @@ void observe_imu(RunState& run, RobotRun& robot) {
   const auto& f = sample->specific_force_m_s2;
   const auto& w = sample->angular_rate_rad_s;
   run.trace.record(sample->time, robot.config->name, "imu", {f.x(), f.y(), f.z(), w.x(), w.y(), w.z()});
-  for (auto& slot : robot.task_slots) slot.task->on_imu(*sample, run.config->physics.gravity);
+  for (auto& slot : robot.task_slots) slot.task->on_imu(*slot.host, *sample, run.config->physics.gravity);
   if (run.imu_observer) run.imu_observer(robot, *sample);
 }
 
@@ -336,6 +339,7 @@ ScenarioRun::Impl::Impl(const ScenarioConfig& scenario, const RunOptions& run_op
 void ScenarioRun::Impl::advance_until(sim::Time end) {
   if (broken) throw std::logic_error("the run failed or was interrupted: it cannot go on");
   if (finished) throw std::logic_error("the run has finished");
+  if (run.tasks_finished) return;  // the missions are over: nothing more happens
   setup_timer.reset();
   broken = true;  // until the events ran without a throw
   try {
@@ -392,6 +396,7 @@ RunResult ScenarioRun::Impl::finish() {
 ScenarioRun::ScenarioRun(const ScenarioConfig& config, const RunOptions& options) : impl_(std::make_unique<Impl>(config, options)) {}
 ScenarioRun::~ScenarioRun() = default;
 void ScenarioRun::advance_until(sim::Time end) { impl_->advance_until(end); }
+bool ScenarioRun::ended() const { return impl_->run.tasks_finished || impl_->run.scheduler.now() >= impl_->config.duration; }
 sim::Time ScenarioRun::now() const { return impl_->run.scheduler.now(); }
 RunState& ScenarioRun::state() { return impl_->run; }
 RunResult ScenarioRun::finish() { return impl_->finish(); }

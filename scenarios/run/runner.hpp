@@ -79,6 +79,9 @@ class ScenarioRun {
   // SimulationFailure or Interrupted; after a throw the run cannot go on.
   void advance_until(sim::Time end);
   sim::Time now() const;
+  // At the scenario's duration, or every task of a kind that ends the run (a mission) is done:
+  // advance_until does nothing more.
+  bool ended() const;
   // The run's state, for observers (the Python module): read it between advance_until calls.
   RunState& state();
   // Runs to the scenario's duration if not there yet, then books, reports and writes. Once.
