@@ -185,6 +185,7 @@ ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& proble
       continue;
     }
     const auto kind = robots::kind_from_name(robot.kind);  // nullopt for "body"
+    if (robot.kind != "body") robot.control = read_control(r);
     const robots::DeviceParams devices = robots::default_devices(kind.value_or(robots::RobotKind::rig));
     if (robot.kind == "body") {
       robot.body.name = robot.name;
@@ -203,9 +204,9 @@ ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& proble
       if (robot.walker.motor_gain_per_s * sim::to_seconds(c.physics.dt) > 1.0)
         problems.add(r.path() + "/walker/motor_gain_per_s", "motor gain x physics dt must be <= 1 (the position loop would overshoot every step)");
     } else if (robot.kind == "quadrotor") {
-      robot.quadrotor = read_quadrotor(r, robot.name, problems);
+      robot.quadrotor = read_quadrotor(r, robot.name, problems, robot.control);
     } else {
-      robot.rig = read_rig(r, robot.name, problems);
+      robot.rig = read_rig(r, robot.name, problems, robot.control);
     }
     // The drive train's efficiency is the kind's (docs/ROBOTS.md); a plain body keeps energy/'s neutral 1.
     energy::CostModel kind_prices;
@@ -218,12 +219,13 @@ ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& proble
     robot.radio = read_radio(r.object("radio"), problems);
     robot.imu = read_imu(r.object("imu"), robot.kind == "walker" || robot.kind == "quadrotor", problems);
     robot.camera = read_camera(r.object("camera"), devices.camera, problems);
-    robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, files, classifiers, problems);
+    robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, files, classifiers, c, problems);
     for (std::size_t t = 0; t < robot.tasks.size(); ++t)
       if (robot.tasks[t].visual_odometry && robot.tasks[t].visual_odometry->scale_source == ScaleSource::imu && !robot.imu)
         problems.add(r.path() + "/tasks/" + std::to_string(t) + "/scale_source",
                      "\"imu\" needs the robot's IMU, and this robot has none (set " + r.path() + "/imu/enabled to true)");
     r.finish();
+    link_tasks(robot, r.path(), problems);
     c.robots.push_back(robot);
   }
   for (std::size_t i = 0; i < c.robots.size(); ++i)
