@@ -22,6 +22,8 @@ pybind11_add_module(_mite NO_EXTRAS
   src/simulation.cpp
   src/simulation_bindings.cpp
   src/user_tasks.cpp
+  src/robot_control.cpp
+  src/control_bindings.cpp
   src/op_counts_binding.cpp
 )
 target_include_directories(_mite PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -9,12 +9,13 @@ import os
 import shutil
 import tempfile
 
-from . import _mite
+from . import _commands, _mite
 from ._scenario import scenario_input
 
 _PRECISIONS = ("fp32", "int8", "ternary")
 _STATE_KEYS = (("position_m", 0, 3), ("orientation_wxyz", 3, 7), ("linear_velocity_m_s", 7, 10),
                ("angular_velocity_rad_s", 10, 13))
+_ESTIMATE_KEYS = (("position_m", 0, 3), ("linear_velocity_m_s", 3, 6), ("orientation_wxyz", 6, 10))
 
 
 def _nanoseconds(seconds, what):
@@ -38,6 +39,77 @@ class Robot:
         linear_velocity_m_s, angular_velocity_rad_s, each a tuple."""
         values = self._sim._core.true_state(self.index)
         return {key: tuple(values[a:b]) for key, a, b in _STATE_KEYS}
+
+    def estimated_state(self):
+        """The state the robot's controllers act on as its mission last set it (the mission's
+        estimator: IMU propagation corrected by each delivered VO pose, docs/MISSION.md): time_s,
+        position_m, linear_velocity_m_s, orientation_wxyz. None without an estimator (no mission
+        task, or its state_source "truth", where the controllers read the true state)."""
+        estimate = self._sim._core.estimated_state(self.index)
+        if estimate is None:
+            return None
+        time_ns, values = estimate
+        out = {"time_s": time_ns * 1e-9}
+        out.update({key: tuple(values[a:b]) for key, a, b in _ESTIMATE_KEYS})
+        return out
+
+    def mission(self):
+        """The robot's mission as report.json's robots[].mission would give it after the mission's
+        latest control period (the mission fields: targets and finds, coverage and
+        estimated_coverage, battery_left_j, energy_j, return, ...), plus ``at_s`` (that period's
+        time) and ``phase``: "search", "returning" or "ended" (at home or depleted). None without
+        a mission task or before its first period."""
+        observed = self._sim._core.mission(self.index)
+        if observed is None:
+            return None
+        at_ns, text = observed
+        row = json.loads(text)
+        row["at_s"] = at_ns * 1e-9
+        battery = self.battery
+        if row["end"] in ("home", "depleted") or (battery and battery["depleted_at_s"] is not None):
+            row["phase"] = "ended"
+        else:
+            row["phase"] = "returning" if row["return"]["reason"] else "search"
+        return row
+
+    @property
+    def control(self):
+        """Who decides where it goes (/robots/i/control): "script", "mission", or "none" (a plain
+        body)."""
+        return self._sim._core.control_mode(self.index)
+
+    @property
+    def driven_by_mission(self):
+        """Its mission task commands it (until take_control())."""
+        return self._sim._core.driven_by_mission(self.index)
+
+    def take_control(self):
+        """Python commands the robot from now on: its mission task goes on estimating, mapping,
+        finding and charging its work, but its own commands are dropped (a mission ends when it
+        is back home in its returning phase, at depletion or at the run's end)."""
+        self._sim._check_running()
+        self._sim._core.take_control(self.index)
+
+    def command(self, goal, speed=0.2, yaw=None, at=None):
+        """Steer towards ``goal`` (x, y) in world metres at ``speed`` m/s, holding heading ``yaw``
+        (radians; None: face the direction of travel), for a robot with "control": "mission"
+        (docs/ROBOTS.md, "Mission control"): applied now, after every event of the current time,
+        or with ``at`` (seconds, not before now) as the last event at that simulated time. A
+        wrong shape, NaN, inf or non-number raises ValueError, as does a robot that follows its
+        script or is driven by its mission task; the simulation is then untouched."""
+        x, y = _commands.goal_xy(goal)
+        self._send(False, x, y, _commands.speed(speed), _commands.yaw(yaw), at)
+
+    def hold(self, at=None):
+        """Stay where it is (no goal), now or at ``at`` seconds."""
+        self._send(True, 0.0, 0.0, 0.2, None, at)
+
+    def _send(self, hold, x, y, speed, yaw, at):
+        self._sim._check_running()
+        if at is None:
+            self._sim._core.command(self.index, hold, x, y, speed, yaw)
+        else:
+            self._sim._core.schedule_command(self.index, _nanoseconds(at, "at"), hold, x, y, speed, yaw)
 
     @property
     def exposures(self):
@@ -193,7 +265,8 @@ class Simulation:
 
     @property
     def done(self):
-        return self._core.now_ns >= self._core.duration_ns
+        """The scenario's duration is reached, or every mission task ended (the run ends there)."""
+        return self._core.ended
 
     @property
     def trace_hash(self):
@@ -214,9 +287,12 @@ class Simulation:
             raise ValueError("t: %r s is before the simulation's time %r s" % (t, self.time))
         self._advance(t_ns)
 
-    def _advance(self, t_ns):
+    def _check_running(self):
         if self.report is not None:
             raise RuntimeError("the simulation has finished")
+
+    def _advance(self, t_ns):
+        self._check_running()
         self._core.advance_until(min(t_ns, self._core.duration_ns))
 
     def finish(self):

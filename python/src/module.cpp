@@ -36,6 +36,7 @@ PYBIND11_MODULE(_mite, m) {
   python::add_op_counts_bindings(m);
   python::add_run_bindings(m);
   python::add_simulation_bindings(m);
+  python::add_control_bindings(m);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -22,6 +22,7 @@ Simulation::Simulation(const ScenarioInput& input, const std::string& out_dir) :
   options.out_dir = out_dir;
   run_ = std::make_unique<scenarios::ScenarioRun>(config_, options);
   imu_.resize(config_.robots.size());
+  control_ = std::make_unique<RobotControl>(run_->state());
   scenarios::RunState* state = &run_->state();
   state->imu_observer = [this, state](const scenarios::RobotRun& robot, const robots::ImuSample& sample) {
     imu_[static_cast<std::size_t>(&robot - state->robots.data())].push_back(
@@ -128,6 +129,17 @@ std::shared_ptr<Submission> Simulation::submit(std::size_t index, const std::str
   for (const auto& t : r.config->tasks)
     if (t.name == name) throw std::invalid_argument("name \"" + name + "\": the robot's task /robots/" + std::to_string(index) + "/tasks has it");
   return user_tasks_.submit(run_->state(), index, name, work, policy, rule);
+}
+
+void Simulation::command(std::size_t robot, const scenarios::MotionCommand& command) {
+  control().check_commandable(robot, command);
+  run_->advance_until(run_->now());
+  control_->command(robot, command);
+}
+
+RobotControl& Simulation::control() {
+  if (finished_) throw std::logic_error("the simulation has finished");
+  return *control_;
 }
 
 }  // namespace mite::python

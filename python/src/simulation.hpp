@@ -13,6 +13,7 @@
 
 #include "render/image.hpp"
 #include "render/renderer.hpp"
+#include "robot_control.hpp"
 #include "scenario_input.hpp"
 #include "scenarios/run/runner.hpp"
 #include "user_tasks.hpp"
@@ -38,6 +39,7 @@ class Simulation {
   // Runs every event up to `t_ns` (at most the scenario's duration). Throws SimulationFailure.
   void advance_until(std::int64_t t_ns);
   std::int64_t now_ns() const;
+  bool ended() const { return run_->ended(); }  // the duration reached, or every mission ended
   std::int64_t duration_ns() const { return config_.duration; }
   std::uint64_t trace_hash() const;  // of everything recorded so far
   // Runs to the end, books, writes the outputs and returns report.json's content.
@@ -65,6 +67,12 @@ class Simulation {
   // name that one of the robot's configured tasks has.
   std::shared_ptr<Submission> submit(std::size_t robot, const std::string& name, const energy::TaskWork& work,
                                      energy::PlacementPolicy policy, const energy::AdaptiveRule& rule);
+  // A command applied now, after every event of the current time (at t = 0 before the first
+  // step, the events due at 0 run first), as a command scheduled for now would be.
+  void command(std::size_t robot, const scenarios::MotionCommand& command);
+  // Commands, the estimated state and the mission's observation (robot_control.hpp).
+  RobotControl& control();
+  const RobotControl& control() const { return *control_; }
 
  private:
   const scenarios::RobotRun& robot(std::size_t index) const;
@@ -74,6 +82,7 @@ class Simulation {
   std::unique_ptr<scenarios::ScenarioRun> run_;
   std::vector<std::vector<ImuReading>> imu_;  // per robot, since the last take_imu
   UserTasks user_tasks_;
+  std::unique_ptr<RobotControl> control_;
   bool finished_ = false;
 };
 

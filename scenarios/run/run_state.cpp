@@ -56,8 +56,14 @@ void TaskHost::deliver_answer(const ClassAnswer& answer) {
   for (auto& slot : robot_.task_slots) slot.task->on_answer(*slot.host, answer);
 }
 
-void TaskHost::set_feedback(const estimate::EstimatedState& state) { robot_.model->set_feedback(state); }
-void TaskHost::command(const MotionCommand& command) { robot_.model->command(command); }
+void TaskHost::set_feedback(const estimate::EstimatedState& state) {
+  robot_.feedback = state;
+  robot_.model->set_feedback(state);
+}
+
+void TaskHost::command(const MotionCommand& command) {
+  if (!robot_.external_commands) robot_.model->command(command);
+}
 std::int64_t TaskHost::bumps() const { return robot_.model->bumps(); }
 
 double TaskHost::battery_left_j() const {
@@ -78,7 +84,9 @@ std::optional<sim::Time> TaskHost::depleted_at() const { return robot_.account->
 void TaskHost::done() {
   if (done_ || !robot_.task_slots[index_].kind->ends_run) return;
   done_ = true;
-  if (--run_.tasks_to_finish == 0) run_.scheduler.stop();
+  if (--run_.tasks_to_finish > 0) return;
+  run_.tasks_finished = true;
+  run_.scheduler.stop();
 }
 
 }  // namespace mite::scenarios

@@ -94,6 +94,12 @@ struct RobotRun {
   // energy_NAME.csv, written while the run lasts so that memory stays flat in simulated time.
   std::optional<sim::OutputFile> energy_csv;
   bool alive = true;
+  // The feedback its mission last gave its controllers (its estimate); none with state_source
+  // "truth" or no mission. Kept for observers (the Python module): the run never reads it.
+  std::optional<estimate::EstimatedState> feedback;
+  // Commands come from outside the run (the Python module's robot.take_control()): its tasks'
+  // commands are dropped, they go on estimating, mapping and charging their work.
+  bool external_commands = false;
   robots::SharedChannel* channel = nullptr;  // the base station's shared channel, if the scenario has one
 
   RobotResources resources(const energy::BaseStation& base) {
@@ -120,6 +126,10 @@ struct RunState {
   // Tasks of kinds that end the run (TaskKind::ends_run) not done yet; the run stops at the
   // event that brings it to 0.
   std::int64_t tasks_to_finish = 0;
+  bool tasks_finished = false;  // tasks_to_finish came down to 0: the run is over
+  // Runs after every periodic task's run (the Python module reads a mission's state there, when
+  // the task has just booked the energy up to now); it must not touch the run. Empty in a plain run.
+  std::function<void(RobotRun&, TaskSlot&)> task_observer;
 };
 
 // The battery's depletion is an event at the exact nanosecond the current draws empty it;

@@ -93,6 +93,7 @@ void start_tasks(RunState& run, RobotRun& robot) {
       std::optional<StageTimer> timer;
       if (slot->kind->stage) timer.emplace(run.profile, *slot->kind->stage);
       slot->task->run(*slot->host);
+      if (run.task_observer) run.task_observer(robot, *slot);
     }, kPriorityTask));
   }
 }
@@ -339,6 +340,7 @@ void ScenarioRun::Impl::advance_until(sim::Time end) {
   if (broken) throw std::logic_error("the run failed or was interrupted: it cannot go on");
   if (finished) throw std::logic_error("the run has finished");
   setup_timer.reset();
+  if (run.tasks_finished) return;  // every mission ended: nothing more happens
   broken = true;  // until the events ran without a throw
   try {
     run.scheduler.run_until(std::min(end, config.duration));
@@ -395,6 +397,7 @@ ScenarioRun::ScenarioRun(const ScenarioConfig& config, const RunOptions& options
 ScenarioRun::~ScenarioRun() = default;
 void ScenarioRun::advance_until(sim::Time end) { impl_->advance_until(end); }
 sim::Time ScenarioRun::now() const { return impl_->run.scheduler.now(); }
+bool ScenarioRun::ended() const { return impl_->run.tasks_finished || now() >= impl_->config.duration; }
 RunState& ScenarioRun::state() { return impl_->run; }
 RunResult ScenarioRun::finish() { return impl_->finish(); }
 

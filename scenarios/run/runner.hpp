@@ -76,9 +76,11 @@ class ScenarioRun {
   ScenarioRun& operator=(const ScenarioRun&) = delete;
 
   // Runs every event with time <= end (at most the scenario's duration). Throws
-  // SimulationFailure or Interrupted; after a throw the run cannot go on.
+  // SimulationFailure or Interrupted; after a throw the run cannot go on. Once every task of a
+  // kind that ends the run (a mission) is done, nothing more happens: the run ended there.
   void advance_until(sim::Time end);
   sim::Time now() const;
+  bool ended() const;  // the duration reached, or every run-ending task done
   // The run's state, for observers (the Python module): read it between advance_until calls.
   RunState& state();
   // Runs to the scenario's duration if not there yet, then books, reports and writes. Once.
