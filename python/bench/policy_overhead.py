@@ -2,8 +2,9 @@
 closed-loop explore mission with its rig commanded from Python at 20 Hz of simulated time (a
 lawn-mower policy on the mission's estimate, going home when the mission says so) against the
 same commands replayed on the C++ side (Robot.command(..., at=t): scheduled as events, the run
-then finished without Python). Both give the same trace hash (checked); the wall times are the
-medians of --repeats runs of each, interleaved.
+then finished without Python). Both give the same trace hash (checked); the wall and CPU times
+(of the process: the simulation runs on the calling thread) are the medians of --repeats runs of
+each, interleaved.
 
     PYTHONPATH=build/release/python python3 python/bench/policy_overhead.py --repeats 5
 """
@@ -22,15 +23,24 @@ HOME = (-0.5, -0.5)
 LANES = [(-0.7, -0.8), (1.7, -0.8), (1.7, -0.3), (-0.7, -0.3), (-0.7, 0.2), (1.7, 0.2), (1.7, 0.7), (-0.7, 0.7)]
 
 
+def clocks():
+    return time.perf_counter(), time.process_time()
+
+
+def since(start):
+    wall, cpu = clocks()
+    return wall - start[0], cpu - start[1]
+
+
 def python_policy(settings):
-    """Runs the mission with the policy in the loop; returns (wall s, commands, trace hash)."""
-    start = time.perf_counter()
+    """Runs the mission with the policy in the loop; returns ((wall s, CPU s), commands, trace hash)."""
+    start = clocks()
     sim = mite.Simulation(SCENARIO, set=settings)
     robot = sim.robots[0]
     robot.take_control()
     commands, lane = [], 0
     while not sim.done:
-        here = robot.estimated_state()["position_m"]
+        here = (robot.estimated_state() or robot.state())["position_m"]  # no estimate before the first IMU sample
         mission = robot.mission()
         goal = LANES[lane]
         if mission is not None and mission["phase"] == "returning":
@@ -42,18 +52,18 @@ def python_policy(settings):
         commands.append((sim.time_ns, goal))
         sim.step(PERIOD_S)
     report = sim.finish()
-    return time.perf_counter() - start, commands, report["trace_hash"]
+    return since(start), commands, report["trace_hash"]
 
 
 def replayed(settings, commands):
-    start = time.perf_counter()
+    start = clocks()
     sim = mite.Simulation(SCENARIO, set=settings)
     robot = sim.robots[0]
     robot.take_control()
     for t_ns, goal in commands:
         robot.command(goal, speed=SPEED_M_S, at=t_ns * 1e-9)
     report = sim.finish()
-    return time.perf_counter() - start, report["trace_hash"]
+    return since(start), report["trace_hash"]
 
 
 def main():
@@ -70,13 +80,14 @@ def main():
         replay_times.append(wall)
         if replay_hash != live_hash:
             raise SystemExit("the replay's trace hash %s is not the live run's %s" % (replay_hash, live_hash))
-    live, replay = statistics.median(live_times), statistics.median(replay_times)
     print("commands: %d (%.0f simulated s at %.0f Hz); trace hash %s, the same in both"
           % (len(commands), len(commands) * PERIOD_S, 1 / PERIOD_S, live_hash))
-    print("python policy: median %.2f s of %s" % (live, ", ".join("%.2f" % t for t in live_times)))
-    print("C++ replay:    median %.2f s of %s" % (replay, ", ".join("%.2f" % t for t in replay_times)))
-    print("overhead: %+.1f %%" % (100 * (live / replay - 1)))
-
+    for k, clock in enumerate(("wall", "CPU")):
+        live = statistics.median(t[k] for t in live_times)
+        replay = statistics.median(t[k] for t in replay_times)
+        print("%-4s python policy median %.2f s of %s" % (clock, live, ", ".join("%.2f" % t[k] for t in live_times)))
+        print("%-4s C++ replay    median %.2f s of %s" % (clock, replay, ", ".join("%.2f" % t[k] for t in replay_times)))
+        print("%-4s overhead %+.1f %%" % (clock, 100 * (live / replay - 1)))
 
 if __name__ == "__main__":
     main()

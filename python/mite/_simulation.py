@@ -53,20 +53,20 @@ class Robot:
         out.update({key: tuple(values[a:b]) for key, a, b in _ESTIMATE_KEYS})
         return out
 
-    def mission(self):
+    def mission(self, top_down=False):
         """The robot's mission as report.json's robots[].mission would give it after the mission's
         latest control period (the mission fields: targets and finds, coverage and
         estimated_coverage, battery_left_j, energy_j, return, ...), plus ``at_s`` (that period's
-        time) and ``phase``: "search", "returning" or "ended" (at home or depleted). None without
-        a mission task or before its first period."""
-        observed = self._sim._core.mission(self.index)
+        time) and ``phase``: "search", "returning" or "ended" (at home or depleted). Without
+        ``top_down`` (the paths and cells report.html draws). None without a mission task or
+        before its first period."""
+        observed = self._sim._core.mission(self.index, bool(top_down))
         if observed is None:
             return None
-        at_ns, text = observed
+        at_ns, text, depleted = observed
         row = json.loads(text)
         row["at_s"] = at_ns * 1e-9
-        battery = self.battery
-        if row["end"] in ("home", "depleted") or (battery and battery["depleted_at_s"] is not None):
+        if row["end"] in ("home", "depleted") or depleted:
             row["phase"] = "ended"
         else:
             row["phase"] = "returning" if row["return"]["reason"] else "search"
@@ -150,6 +150,11 @@ class Robot:
     @property
     def battery(self):
         return self.energy()["battery"]
+
+    @property
+    def battery_fraction(self):
+        """The battery's charge left as booked so far, in [0, 1]; 1 for an unlimited supply."""
+        return self._sim._core.battery_fraction(self.index)
 
     def submit(self, name, macs=0, precision="int8", input_bits=0, output_bits=0, placement="onboard",
                elementwise_ops=0, ops=None, result=None, min_battery_fraction=0.2, deadline_s=None):

@@ -118,7 +118,7 @@ class MissionEnv(_gym.Env if _gym is not None else object):
         self.robot.take_control()
         self.sim.run_until(0.0)  # the mission's first period
         self._row = self.robot.mission()
-        return self._row
+        return self.robot.mission(top_down=True)
 
     def reset(self, seed=None, options=None):
         """A new episode from t = 0; ``seed`` replaces the scenario's (None: the seed given to the
@@ -156,12 +156,11 @@ class MissionEnv(_gym.Env if _gym is not None else object):
     def _observation(self):
         estimate = self.robot.estimated_state() or self._truth()
         row = self._row
-        battery = self.robot.battery
         believed = {f["class"] for f in row["finds"] if f["target"]}
         return np.array([
             estimate["position_m"][0], estimate["position_m"][1], _yaw(estimate["orientation_wxyz"]),
             estimate["linear_velocity_m_s"][0], estimate["linear_velocity_m_s"][1],
-            1.0 if battery is None else battery["fraction"], row["estimated_coverage"],
+            self.robot.battery_fraction, row["estimated_coverage"],
             len(believed) / max(1, row["targets_total"]), 1.0 if row["phase"] == "returning" else 0.0,
             min(1.0, self.sim.time / self.sim.duration)], dtype=np.float64)
 
@@ -169,8 +168,7 @@ class MissionEnv(_gym.Env if _gym is not None else object):
         return self.robot.state()
 
     def _info(self):
-        row = {k: v for k, v in self._row.items() if k != "top_down"}
-        return {"time_s": self.sim.time, "mission": row, "phase": self._row["phase"],
+        return {"time_s": self.sim.time, "mission": self._row, "phase": self._row["phase"],
                 "true_position_m": self.robot.state()["position_m"]}
 
     def close(self):

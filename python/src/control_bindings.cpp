@@ -45,10 +45,21 @@ py::object estimated_state(const Simulation& sim, std::size_t robot) {
                                                 s->velocity_m_s.y(), s->velocity_m_s.z(), q.w(), q.x(), q.y(), q.z()));
 }
 
-py::object mission(const Simulation& sim, std::size_t robot) {
+// (time_ns, row as JSON text, battery depleted) or None; the row without its top_down map (the
+// paths and coverage cells report.html draws, large late in a run) unless asked for.
+py::object mission(const Simulation& sim, std::size_t robot, bool top_down) {
   const auto& row = sim.control().mission(robot);
   if (row.is_null()) return py::none();
-  return py::make_tuple(sim.control().mission_at_ns(robot), row.dump());
+  std::string text;
+  if (top_down) {
+    text = row.dump();
+  } else {
+    nlohmann::json light = nlohmann::json::object();
+    for (const auto& [key, value] : row.items())
+      if (key != "top_down") light[key] = value;
+    text = light.dump();
+  }
+  return py::make_tuple(sim.control().mission_at_ns(robot), text, sim.control().depleted(robot));
 }
 
 }  // namespace
@@ -64,7 +75,9 @@ void add_control_bindings(py::module_& m) {
       .def("schedule_command", &schedule, py::arg("robot"), py::arg("at_ns"), py::arg("hold"), py::arg("x"), py::arg("y"),
            py::arg("speed"), py::arg("yaw"))
       .def("estimated_state", &estimated_state, py::arg("robot"))
-      .def("mission", &mission, py::arg("robot"));
+      .def("battery_fraction", [](const Simulation& s, std::size_t robot) { return s.control().battery_fraction(robot); },
+           py::arg("robot"))
+      .def("mission", &mission, py::arg("robot"), py::arg("top_down"));
 }
 
 }  // namespace mite::python

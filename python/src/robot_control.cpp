@@ -117,6 +117,9 @@ void RobotControl::schedule(std::size_t index, std::int64_t at_ns, const scenari
   run_.scheduler.schedule_at(at_ns, [this, r, c] { apply(*r, c); }, kPriorityExternalCommand);
 }
 
+bool RobotControl::depleted(std::size_t index) const { return robot(index).account->depleted_at().has_value(); }
+double RobotControl::battery_fraction(std::size_t index) const { return robot(index).account->battery_fraction(); }
+
 const std::optional<estimate::EstimatedState>& RobotControl::estimated(std::size_t index) const { return robot(index).feedback; }
 
 }  // namespace mite::python

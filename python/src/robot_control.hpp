@@ -51,6 +51,8 @@ class RobotControl {
   // end or depletion not yet final), and that period's time; null before the first one.
   const nlohmann::json& mission(std::size_t robot) const { return missions_.at(robot); }
   std::int64_t mission_at_ns(std::size_t robot) const { return mission_at_.at(robot); }
+  bool depleted(std::size_t robot) const;  // the battery is empty
+  double battery_fraction(std::size_t robot) const;  // as booked; 1 for an unlimited supply
 
  private:
   scenarios::RobotRun& robot(std::size_t index) const;

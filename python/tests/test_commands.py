@@ -2,6 +2,9 @@
 task, the estimated state and the mission's observation, reaching a goal from Python, and the
 same commands at the same simulated times from Python and from the C++ side giving the same bits."""
 import math
+import pathlib
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -88,6 +91,8 @@ def test_estimated_state_and_mission_observation_follow_the_run():
     mission = robot.mission()
     assert mission["phase"] == "search" and mission["distance_m"] > 0.1
     assert set(mission) >= {"targets", "finds", "coverage", "estimated_coverage", "battery_left_j", "energy_j"}
+    assert "top_down" not in mission and len(robot.mission(top_down=True)["top_down"]["true_path"]) == 41
+    assert robot.battery_fraction == robot.energy()["battery"]["fraction"] < 1.0
     # Reading both changed nothing: the hash is that of a run that was never read.
     quiet = mite.Simulation(example("explore"))
     quiet.run_until(4.0)
@@ -149,3 +154,10 @@ def test_the_same_commands_from_python_and_replayed_in_cpp_give_the_same_hash():
     for t_ns, goal in commands[:-5]:
         third.hold(at=t_ns * 1e-9) if goal is None else third.command(goal, speed=0.25, at=t_ns * 1e-9)
     assert other.finish()["trace_hash"] != live_hash
+
+
+def test_the_policy_overhead_benchmark_runs_and_its_replay_matches():
+    bench = pathlib.Path(__file__).resolve().parents[1] / "bench" / "policy_overhead.py"
+    r = subprocess.run([sys.executable, str(bench), "--repeats", "1", "--duration", "2"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr  # it exits non-zero when the replay's hash differs
+    assert "commands: 40 (2 simulated s at 20 Hz)" in r.stdout and "wall overhead" in r.stdout
