@@ -21,6 +21,7 @@ packages=(
   pybind11-dev python3-dev # python/: the mite Python module (docs/PYTHON.md)
   python3-numpy python3-pytest # its frames as arrays; its tests under ctest
   python3-matplotlib python3-pil # python/examples (plots, contact sheets); PNGs read back in its tests
+  python3-torch         # python/examples/torch_policy.py (~180 MB with libtorch)
 )
 
 missing=()

@@ -28,3 +28,10 @@ def test_contact_sheet(tmp_path):
     out = run_example("contact_sheet.py", "--every", "1.5", "--out", tmp_path / "sheet.png")
     assert "36 frames" in out and golden_hash("explore") in out  # the mission ends at home at 53.7 s
     assert Image.open(tmp_path / "sheet.png").size[0] == 880
+
+
+def test_torch_policy():
+    out = run_example("torch_policy.py", "--iterations", "2", "--population", "4", "--duration", "2")
+    assert "128 fp32 MACs per call" in out and "iteration 1: best mean distance" in out
+    final = out.strip().splitlines()[-1]
+    assert final.startswith("final mean policy: distance") and "policy compute 2." in final  # 20 calls x 128 MACs, charged
