@@ -18,16 +18,14 @@ def test_stepping_in_pieces_gives_the_golden_hash():
     assert sim.finish()["trace_hash"] == golden_hash("camera_rig")
 
 
-def test_a_stepped_mission_stops_where_its_mission_ends():
-    # explore.json's mission ends at home before the scenario's duration; stepping on after
-    # that must not run the world on (the CLI's run stops there too).
+def test_a_mission_stepped_in_pieces_ends_where_mite_run_ends_it():
+    # explore's mission ends at home at 53.7 s of its 90: the run ends there, stepped or not.
     sim = mite.Simulation(example("explore"))
     while not sim.done:
-        sim.step(0.25)
-    assert sim.time < sim.duration
-    ended_at = sim.time
-    sim.step(1.0)
-    assert sim.time == ended_at
+        sim.step(0.5)
+    assert sim.time == pytest.approx(53.7) and sim.robots[0].mission()["phase"] == "ended"
+    sim.step(1.0)  # nothing more happens
+    assert sim.time == pytest.approx(53.7)
     assert sim.finish()["trace_hash"] == golden_hash("explore")
 
 

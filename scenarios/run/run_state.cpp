@@ -56,8 +56,14 @@ void TaskHost::deliver_answer(const ClassAnswer& answer) {
   for (auto& slot : robot_.task_slots) slot.task->on_answer(*slot.host, answer);
 }
 
-void TaskHost::set_feedback(const estimate::EstimatedState& state) { robot_.model->set_feedback(state); }
-void TaskHost::command(const MotionCommand& command) { robot_.model->command(command); }
+void TaskHost::set_feedback(const estimate::EstimatedState& state) {
+  robot_.feedback = state;
+  robot_.model->set_feedback(state);
+}
+
+void TaskHost::command(const MotionCommand& command) {
+  if (!robot_.external_commands) robot_.model->command(command);
+}
 std::int64_t TaskHost::bumps() const { return robot_.model->bumps(); }
 
 double TaskHost::battery_left_j() const {

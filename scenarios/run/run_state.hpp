@@ -54,7 +54,6 @@ class TaskHost final : public TaskContext {
   double battery_left_j() const override;
   std::vector<double> energy_spent_by_category_j() const override;
   std::optional<sim::Time> depleted_at() const override;
-  void share_card(const SharedCard& card) override;
   void done() override;
 
  private:
@@ -89,13 +88,18 @@ struct RobotRun {
   std::uint64_t last_frame_hash = 0;
   render::LabelImage labels;  // the label pass of the latest exposure, when a task wanted it
   std::vector<PlacementTask> tasks;  // one per configured task, in order: placement and tally
-  PlacementTask share{"radio/share", energy::PlacementPolicy::offload, energy::AdaptiveRule{}};  // cards sent to the swarm
   std::vector<TaskSlot> task_slots;  // the same tasks' kinds and run states
   std::vector<sim::ProcessId> task_processes;
   sim::EventId depletion_event;
   // energy_NAME.csv, written while the run lasts so that memory stays flat in simulated time.
   std::optional<sim::OutputFile> energy_csv;
   bool alive = true;
+  // The feedback its mission last gave its controllers (its estimate); none with state_source
+  // "truth" or no mission. Kept for observers (the Python module): the run never reads it.
+  std::optional<estimate::EstimatedState> feedback;
+  // Commands come from outside the run (the Python module's robot.take_control()): its tasks'
+  // commands are dropped, they go on estimating, mapping and charging their work.
+  bool external_commands = false;
   robots::SharedChannel* channel = nullptr;  // the base station's shared channel, if the scenario has one
 
   RobotResources resources(const energy::BaseStation& base) {
@@ -122,7 +126,10 @@ struct RunState {
   // Tasks of kinds that end the run (TaskKind::ends_run) not done yet; the run stops at the
   // event that brings it to 0.
   std::int64_t tasks_to_finish = 0;
-  bool tasks_finished = false;  // there were some, and every one is done
+  bool tasks_finished = false;  // tasks_to_finish came down to 0: the run is over
+  // Runs after every periodic task's run (the Python module reads a mission's state there, when
+  // the task has just booked the energy up to now); it must not touch the run. Empty in a plain run.
+  std::function<void(RobotRun&, TaskSlot&)> task_observer;
 };
 
 // The battery's depletion is an event at the exact nanosecond the current draws empty it;

@@ -94,6 +94,7 @@ void start_tasks(RunState& run, RobotRun& robot) {
       std::optional<StageTimer> timer;
       if (slot->kind->stage) timer.emplace(run.profile, *slot->kind->stage);
       slot->task->run(*slot->host);
+      if (run.task_observer) run.task_observer(robot, *slot);
     }, kPriorityTask));
   }
 }
@@ -339,8 +340,8 @@ ScenarioRun::Impl::Impl(const ScenarioConfig& scenario, const RunOptions& run_op
 void ScenarioRun::Impl::advance_until(sim::Time end) {
   if (broken) throw std::logic_error("the run failed or was interrupted: it cannot go on");
   if (finished) throw std::logic_error("the run has finished");
-  if (run.tasks_finished) return;  // the missions are over: nothing more happens
   setup_timer.reset();
+  if (run.tasks_finished) return;  // every mission ended: nothing more happens
   broken = true;  // until the events ran without a throw
   try {
     run.scheduler.run_until(std::min(end, config.duration));
@@ -396,8 +397,8 @@ RunResult ScenarioRun::Impl::finish() {
 ScenarioRun::ScenarioRun(const ScenarioConfig& config, const RunOptions& options) : impl_(std::make_unique<Impl>(config, options)) {}
 ScenarioRun::~ScenarioRun() = default;
 void ScenarioRun::advance_until(sim::Time end) { impl_->advance_until(end); }
-bool ScenarioRun::ended() const { return impl_->run.tasks_finished || impl_->run.scheduler.now() >= impl_->config.duration; }
 sim::Time ScenarioRun::now() const { return impl_->run.scheduler.now(); }
+bool ScenarioRun::ended() const { return impl_->run.tasks_finished || now() >= impl_->config.duration; }
 RunState& ScenarioRun::state() { return impl_->run; }
 RunResult ScenarioRun::finish() { return impl_->finish(); }
 
