@@ -54,6 +54,7 @@ class TaskHost final : public TaskContext {
   double battery_left_j() const override;
   std::vector<double> energy_spent_by_category_j() const override;
   std::optional<sim::Time> depleted_at() const override;
+  void share_card(const SharedCard& card) override;
   void done() override;
 
  private:
@@ -88,6 +89,7 @@ struct RobotRun {
   std::uint64_t last_frame_hash = 0;
   render::LabelImage labels;  // the label pass of the latest exposure, when a task wanted it
   std::vector<PlacementTask> tasks;  // one per configured task, in order: placement and tally
+  PlacementTask share{"radio/share", energy::PlacementPolicy::offload, energy::AdaptiveRule{}};  // cards sent to the swarm
   std::vector<TaskSlot> task_slots;  // the same tasks' kinds and run states
   std::vector<sim::ProcessId> task_processes;
   sim::EventId depletion_event;
