@@ -35,6 +35,8 @@ add_library(mite_scenarios
   run/run_state.cpp
   run/frame_outputs.cpp
   run/runner.cpp
+  run/snapshot.cpp
+  run/world_steps.cpp
   run/run_outputs.cpp
   run/stage_profile.cpp
   tasks/placement_task.cpp

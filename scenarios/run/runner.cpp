@@ -18,38 +18,14 @@
 #include "scenarios/run/output_files.hpp"
 #include "scenarios/run/run_outputs.hpp"
 #include "scenarios/run/priorities.hpp"
+#include "scenarios/run/snapshot.hpp"
+#include "scenarios/run/world_steps.hpp"
 #include "scenarios/run/run_state.hpp"
 
 namespace mite::scenarios {
 namespace {
 
 double joules(energy::Femtojoules fj) { return energy::joules_from_femtojoules(fj); }
-
-bool has_camera(const ScenarioConfig& config) {
-  return std::any_of(config.robots.begin(), config.robots.end(), [](const RobotConfig& r) { return r.camera.has_value(); });
-}
-
-// The scene as `viewer`'s camera sees it now.
-void compose(RunState& run, const RobotRun& viewer) {
-  const auto index = static_cast<std::size_t>(&viewer - run.robots.data());
-  compose_scene(*run.static_scene, *run.config, *run.world, run.robot_bodies, index, run.scene);
-}
-
-Eigen::Isometry3d camera_pose(const RunState& run, const RobotRun& robot) {
-  return robots::world_from_camera(run.world->body_state(robot.body).pose, robot.config->camera->mount);
-}
-
-// One physics step; on divergence the run stops there with `failure` set.
-bool step_world(RunState& run, std::string& failure) {
-  try {
-    run.world->step();
-  } catch (const sim::PhysicsDivergence& e) {
-    failure = e.what();
-    run.scheduler.stop();
-    return false;
-  }
-  return true;
-}
 
 void sample_state(RunState& run) {
   for (const RobotRun& robot : run.robots) {
@@ -192,44 +168,6 @@ void start_robot(RunState& run, RobotRun& robot, const RobotConfig& config) {
     for (const auto& w : robot.model->actuator_work())
       robot.account->set_draw(0, energy::Category::actuation, w.component, config.prices.actuator_static_power_w);
   reschedule_depletion(run, robot);
-}
-
-// `mite render`: physics (and everything else) runs up to the requested time, then one frame
-// of the chosen camera is rendered, with and without noise, and the run ends.
-RunResult take_snapshot(RunState& run, const SnapshotRequest& request) {
-  namespace fs = std::filesystem;
-  RobotRun* robot = nullptr;
-  for (auto& r : run.robots)
-    if (r.config->camera && (request.robot.empty() || r.config->name == request.robot)) {
-      robot = &r;
-      break;
-    }
-  if (!robot)
-    throw InputError({request.robot.empty() ? std::string("the scenario has no robot with a camera (/robots/*/camera)")
-                                            : "robot \"" + request.robot + "\" has no camera or does not exist"});
-  std::string failure;
-  run.scheduler.every(run.config->physics.dt, run.config->physics.dt, [&] {
-    const sim::Time step_start = run.world->time();
-    for (auto& r : run.robots) r.model->apply_controls(step_start);
-    if (!step_world(run, failure)) return;
-    for (auto& r : run.robots) r.model->after_step();
-  }, kPriorityPhysics);
-  RunResult result;
-  run.scheduler.schedule_at(request.at, [&] {
-    compose(run, *robot);
-    render::Image noisy, clean;
-    render::expose(run.scene, robot->config->camera->config, *robot->camera, camera_pose(run, *robot), noisy, &clean);
-    const fs::path png(request.png_path);
-    const fs::path clean_png = png.parent_path() / (png.stem().string() + "-clean" + png.extension().string());
-    for (const auto& [path, image] : {std::pair{png, &noisy}, std::pair{clean_png, &clean}}) {
-      render::write_png(path, *image);  // whole, never through a link (sim/output_file.hpp)
-      result.snapshot_files.push_back(path.string());
-    }
-    run.scheduler.stop();
-  }, kPrioritySnapshot);
-  run.scheduler.run_until(request.at);
-  if (!failure.empty()) throw SimulationFailure(failure);
-  return result;
 }
 
 // The world, the robots and the static scene: what a run and a snapshot both start from.
