@@ -1,6 +1,9 @@
 #include "scenarios/run/robot_model.hpp"
 
+#include <optional>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "robots/bump_counter.hpp"
 #include "robots/goal_control.hpp"
@@ -53,30 +56,50 @@ class BodyModel final : public RobotModel {
   sim::BodyIndex body_;
 };
 
-class WalkerModel final : public RobotModel {
+// What the robots that can take commands share: whether this one follows them (mission
+// control), the command and feedback it follows, and its bumps.
+class CommandedModel : public RobotModel {
+ public:
+  void command(const MotionCommand& c) override {
+    if (follows_) follower_.command(c);
+  }
+  void set_feedback(const estimate::EstimatedState& s) override {
+    if (follows_) follower_.set_feedback(s);
+  }
+  std::int64_t bumps() const override { return bumps_->bumps(); }
+
+ protected:
+  CommandedModel(sim::World& world, bool follows) : world_(world), follows_(follows) {}
+  // The bodies whose contacts with obstacles are bumps (set once, by the derived constructor).
+  void watch_bumps(std::vector<sim::BodyIndex> bodies) { bumps_.emplace(std::move(bodies)); }
+  void count_bumps() { bumps_->after_step(world_); }
+
+  sim::World& world_;
+  const bool follows_;
+  CommandFollower follower_;
+
+ private:
+  std::optional<robots::BumpCounter> bumps_;
+};
+
+class WalkerModel final : public CommandedModel {
  public:
   WalkerModel(sim::World& world, const robots::WalkerParams& params, ControlMode control)
-      : world_(world), walker_(world, params), mission_(control == ControlMode::mission), bumps_(walker_.bodies()) {
+      : CommandedModel(world, control == ControlMode::mission), walker_(world, params) {
+    watch_bumps(walker_.bodies());
     steering_params_.arrival_radius_m = 0.02;  // about half the body length
   }
   sim::BodyIndex body() const override { return walker_.chassis(); }
   void apply_controls(sim::Time t) override {
-    if (mission_) steer();
+    if (follows_) steer();
     walker_.apply_controls(t);
   }
   void after_step() override {
     walker_.after_step();
-    bumps_.after_step(world_);
+    count_bumps();
   }
   std::vector<robots::ActuatorWork> actuator_work() const override { return walker_.actuator_work(); }
   void disable() override { walker_.disable(); }
-  void command(const MotionCommand& c) override {
-    if (mission_) follower_.command(c);
-  }
-  void set_feedback(const estimate::EstimatedState& s) override {
-    if (mission_) follower_.set_feedback(s);
-  }
-  std::int64_t bumps() const override { return bumps_.bumps(); }
 
  private:
   // Stands (legs vertical) while holding or arrived, else walks its gait with the stride
@@ -92,42 +115,31 @@ class WalkerModel final : public RobotModel {
     walker_.set_gait(robots::steered_gait(steering_params_, base_gait_, s.turn));
   }
 
-  sim::World& world_;
   robots::Walker walker_;
-  bool mission_;
   std::vector<robots::LegGait> base_gait_ = walker_.params().gait;
   robots::GoalControlParams steering_params_;
-  CommandFollower follower_;
-  robots::BumpCounter bumps_;
 };
 
-class QuadrotorModel final : public RobotModel {
+class QuadrotorModel final : public CommandedModel {
  public:
   QuadrotorModel(sim::World& world, const QuadrotorConfig& config, ControlMode control)
-      : world_(world), quadrotor_(world, config.params), mission_(control == ControlMode::mission),
-        bumps_({quadrotor_.body()}) {
-    if (!mission_) quadrotor_.command(config.command);
+      : CommandedModel(world, control == ControlMode::mission), quadrotor_(world, config.params) {
+    watch_bumps({quadrotor_.body()});
+    if (!follows_) quadrotor_.command(config.command);
     reference_.position_m = config.params.start_position_m;
     reference_.yaw_rad = config.params.start_yaw_rad;
   }
   sim::BodyIndex body() const override { return quadrotor_.body(); }
   void apply_controls(sim::Time t) override {
-    if (mission_ && !quadrotor_.disabled()) steer();
+    if (follows_ && !quadrotor_.disabled()) steer();
     quadrotor_.apply_controls(t);
   }
   void after_step() override {
     quadrotor_.after_step();
-    bumps_.after_step(world_);
+    count_bumps();
   }
   std::vector<robots::ActuatorWork> actuator_work() const override { return quadrotor_.actuator_work(); }
   void disable() override { quadrotor_.disable(); }
-  void command(const MotionCommand& c) override {
-    if (mission_) follower_.command(c);
-  }
-  void set_feedback(const estimate::EstimatedState& s) override {
-    if (mission_) follower_.set_feedback(s);
-  }
-  std::int64_t bumps() const override { return bumps_.bumps(); }
 
  private:
   // The reference moves towards the goal at the hover height it started at; the position loop
@@ -141,44 +153,33 @@ class QuadrotorModel final : public RobotModel {
     quadrotor_.command(robots::PositionCommand{reference_.position_m, reference_.yaw_rad, reference_.velocity_m_s});
   }
 
-  sim::World& world_;
   robots::Quadrotor quadrotor_;
-  bool mission_;
   robots::GoalControlParams guidance_;
   robots::FlightReference reference_;
-  CommandFollower follower_;
-  robots::BumpCounter bumps_;
 };
 
-class RigModel final : public RobotModel {
+// A commanded rig (a start pose, no path) follows commands; a scripted one its path.
+class RigModel final : public CommandedModel {
  public:
   RigModel(sim::World& world, const robots::RigParams& params)
-      : world_(world), rig_(world, params), bumps_({rig_.body()}) {}
+      : CommandedModel(world, params.start.has_value()), rig_(world, params) {
+    watch_bumps({rig_.body()});
+  }
   sim::BodyIndex body() const override { return rig_.body(); }
   void apply_controls(sim::Time t) override {
-    if (rig_.commanded() && !rig_.disabled()) {
+    if (follows_ && !rig_.disabled()) {
       const robots::GoalFeedback feedback = follower_.feedback(rig_.state());
       rig_.set_twist(robots::rig_twist(drive_, follower_.goal(feedback), feedback, rig_.params().start->position.z()));
     }
     rig_.apply_controls(t);
   }
-  void after_step() override { bumps_.after_step(world_); }
+  void after_step() override { count_bumps(); }
   std::vector<robots::ActuatorWork> actuator_work() const override { return {}; }
   void disable() override { rig_.disable(); }
-  void command(const MotionCommand& c) override {
-    if (rig_.commanded()) follower_.command(c);
-  }
-  void set_feedback(const estimate::EstimatedState& s) override {
-    if (rig_.commanded()) follower_.set_feedback(s);
-  }
-  std::int64_t bumps() const override { return bumps_.bumps(); }
 
  private:
-  sim::World& world_;
   robots::Rig rig_;
   robots::GoalControlParams drive_;
-  CommandFollower follower_;
-  robots::BumpCounter bumps_;
 };
 
 }  // namespace
