@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -164,24 +166,44 @@ long rss_kib(pid_t pid) {
 // 10^5 simulated seconds of one floating body (no contacts, dt 0.1 s: 10^6 physics steps),
 // with 2 x 10^5 energy rows. Before the rows were written as the run went, they were kept until
 // the end: RSS grew by about 70 bytes a row (14 MB here, 7 GB for 10^7 s at 0.1 s rows). Now the
-// RSS late in the run must be within 2 MiB of the RSS a tenth of the way in.
+// RSS late in the simulation must be within 2 MiB of the RSS a tenth of the way in.
+//
+// Only the simulation is measured: after it, the report is built (its memory is bounded, the
+// CSV thinned to a fixed number of plotted rows, docs/REPORT_HTML.md) and that grows RSS by a
+// few MiB however long the run (1.3 MiB here, 2.7 MiB on a CI machine). How far the simulation
+// has got is read from the staged energy CSV, written as the run goes: a sample counts while the
+// file is still shorter than it ends, which it reaches only at the end-of-simulation flush.
 TEST(MemorySoak, RssIsFlatOverAHundredThousandSimulatedSeconds) {
   const std::string out = mite::testing::make_temp_dir("memory_soak") + "/out";
   const auto p = mite::testing::start_mite(
       {"run", std::string(MITE_SOURCE_DIR) + "/tests/hardening/data/long_float.json", "--out", out, "--quiet"});
-  std::vector<long> samples;
+  const std::string staged_csv = out + "/.mite-run." + std::to_string(p.pid) + "/energy_float.csv";
+  struct Sample {
+    long rss_kib;
+    std::uintmax_t csv_bytes;
+  };
+  std::vector<Sample> samples;
   int status = 0;
   while (::waitpid(p.pid, &status, WNOHANG) == 0) {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(staged_csv, ec);
     const long kib = rss_kib(p.pid);
-    if (kib > 0) samples.push_back(kib);
+    if (!ec && kib > 0) samples.push_back({kib, bytes});
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << mite::testing::read_text_file(p.err_path);
-  ASSERT_GE(samples.size(), 50u) << "the run was too short to sample";
-  const long early = samples[samples.size() / 10];
-  const long late = *std::max_element(samples.begin() + static_cast<std::ptrdiff_t>(samples.size() / 2), samples.end());
-  EXPECT_LE(late - early, 2048) << "RSS grew from " << early << " KiB at a tenth of the run to " << late << " KiB ("
-                                << samples.size() << " samples)";
+  const std::uintmax_t final_bytes = std::filesystem::file_size(out + "/energy_float.csv");
+  std::vector<long> early, late;
+  for (const Sample& s : samples) {
+    if (s.csv_bytes >= final_bytes) continue;  // the simulation is over: the report is being built
+    if (s.csv_bytes >= final_bytes / 10 && early.empty()) early.push_back(s.rss_kib);
+    if (s.csv_bytes >= final_bytes / 2) late.push_back(s.rss_kib);
+  }
+  ASSERT_FALSE(early.empty()) << "no sample a tenth of the way in (" << samples.size() << " samples)";
+  ASSERT_GE(late.size(), 20u) << "the run was too short to sample";
+  const long late_max = *std::max_element(late.begin(), late.end());
+  EXPECT_LE(late_max - early.front(), 2048) << "RSS grew from " << early.front() << " KiB a tenth of the way in to "
+                                            << late_max << " KiB (" << late.size() << " samples in the second half)";
   // The rows are all there: one at t = 0 and every 0.5 s to the end.
   std::ifstream csv(out + "/energy_float.csv");
   const auto lines = std::count(std::istreambuf_iterator<char>(csv), std::istreambuf_iterator<char>(), '\n');
