@@ -2,6 +2,7 @@
 // the one process context. The camera turns a little every frame, as on a moving robot.
 #include <benchmark/benchmark.h>
 
+#include "render/coverage_bound.hpp"
 #include "render/demo_scene.hpp"
 #include "render/noise.hpp"
 #include "render/renderer.hpp"
@@ -22,8 +23,8 @@ CameraParams camera_of(int width, int height) {
   return camera;
 }
 
-void BM_RenderGrey(benchmark::State& state) {
-  const Scene scene = make_demo_scene(7);
+// Grey frames of `scene` at range(0) x range(1), the camera turning a little each frame.
+void render_grey_frames(benchmark::State& state, const Scene& scene) {
   const CameraParams camera = camera_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   Image image;
   std::int64_t frame = 0;
@@ -33,6 +34,8 @@ void BM_RenderGrey(benchmark::State& state) {
   }
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(frame), benchmark::Counter::kIsRate);
 }
+
+void BM_RenderGrey(benchmark::State& state) { render_grey_frames(state, make_demo_scene(7)); }
 BENCHMARK(BM_RenderGrey)->Args({128, 128})->Args({1241, 376})->Unit(benchmark::kMicrosecond);
 
 // Where the time goes: the same frame with no primitives (the fixed cost of an exposure), and
@@ -96,6 +99,47 @@ void BM_RenderGreyWithWalkNoise(benchmark::State& state) {
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(frame), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderGreyWithWalkNoise)->Args({128, 128})->Args({1241, 376})->Unit(benchmark::kMicrosecond);
+
+// The label pass as a run makes it for the classifier: drawn only inside the cards' covered
+// boxes (render_labels' `within`), against the full pass of the same frames, at the explore
+// mission's 160 x 160.
+void BM_RenderLabels(benchmark::State& state) {
+  const Scene scene = make_demo_scene(7);
+  const CameraParams camera = camera_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const bool cards_only = state.range(2) != 0;
+  LabelImage labels;
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    const Eigen::Isometry3d pose = turning_pose(frame++);
+    PixelBox cards;
+    if (cards_only)
+      for (const auto& p : scene.primitives)
+        if (p.class_id > 0)
+          if (const auto box = covered_box(p, camera, pose)) cards = cards.united(*box);
+    render_labels(scene, camera, pose, false, labels, cards_only ? &cards : nullptr);
+    benchmark::DoNotOptimize(labels.object_id.data());
+  }
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(frame), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderLabels)->Args({160, 160, 0})->Args({160, 160, 1})->Unit(benchmark::kMicrosecond);
+
+// The demo world plus a copy of every primitive mirrored through the camera (so behind it),
+// against the demo world alone: primitives out of view are skipped before they reach GL.
+void BM_RenderGreyBehindTheCamera(benchmark::State& state) {
+  const bool with_copies = state.range(2) != 0;
+  Scene scene = make_demo_scene(7);
+  const Eigen::Vector3d eye = demo_camera_pose().translation();
+  if (with_copies) {
+    const std::size_t n = scene.primitives.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      Primitive copy = scene.primitives[i];
+      copy.world_from_object.translation() = 2.0 * eye - copy.world_from_object.translation();
+      scene.primitives.push_back(copy);
+    }
+  }
+  render_grey_frames(state, scene);
+}
+BENCHMARK(BM_RenderGreyBehindTheCamera)->Args({160, 160, 0})->Args({160, 160, 1})->Unit(benchmark::kMicrosecond);
 
 void BM_FrameHash(benchmark::State& state) {
   const Image image = make_image(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 1, 77);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "render/context.hpp"
+#include "render/coverage_bound.hpp"
 #include "render/meshes.hpp"
 #include "render/texture_upload.hpp"
 
@@ -283,12 +284,22 @@ const UnitMeshLevel& mesh_level(const UnitMeshes& meshes, const Primitive& primi
   return meshes.levels[mesh_level_for_radius(radius_px)];
 }
 
+// `within`, when given, limits drawing to those pixels (the rest stays background).
 void draw_scene(GlResources& resources, const Scene& scene, const CameraParams& camera,
-                const Eigen::Isometry3d& world_from_camera, Pass pass) {
+                const Eigen::Isometry3d& world_from_camera, Pass pass, const PixelBox* within = nullptr) {
   const Eigen::Vector3d eye = world_from_camera.translation();
+  const Eigen::Matrix4d clip_from_world = gl_projection(camera) * gl_view(world_from_camera);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (within != nullptr) {
+    // After the clear, so the rest of the buffer reads as background. GL rows count from the bottom.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(within->x0, camera.intrinsics.height - 1 - within->y1, std::max(0, within->x1 - within->x0 + 1),
+              std::max(0, within->y1 - within->y0 + 1));
+  }
   for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& primitive = scene.primitives[i];
+    // Each primitive sets all the state it draws with, so skipping one changes nothing else.
+    if (!may_reach_view(primitive, clip_from_world * primitive.world_from_object.matrix())) continue;
     if (pass == Pass::shaded) {
       bind_surface(resources, primitive);
     } else {
@@ -305,6 +316,7 @@ void draw_scene(GlResources& resources, const Scene& scene, const CameraParams& 
     glPopMatrix();
   }
   glFinish();
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace
@@ -346,7 +358,8 @@ ExposureCounts render_image(const Scene& scene, const CameraParams& camera,
 }
 
 void render_labels(const Scene& scene, const CameraParams& camera,
-                   const Eigen::Isometry3d& world_from_camera, bool with_depth, LabelImage& out) {
+                   const Eigen::Isometry3d& world_from_camera, bool with_depth, LabelImage& out,
+                   const PixelBox* within) {
   check_inputs(scene, camera);
   const int width = camera.intrinsics.width;
   const int height = camera.intrinsics.height;
@@ -355,32 +368,37 @@ void render_labels(const Scene& scene, const CameraParams& camera,
 
   set_common_state(camera, world_from_camera);
   set_label_state();
-  draw_scene(resources, scene, camera, world_from_camera, Pass::labels);
+  draw_scene(resources, scene, camera, world_from_camera, Pass::labels, within);
 
   const std::size_t pixel_count = static_cast<std::size_t>(width) * height;
   const std::uint8_t* rgba = lease.rgba();
   out.width = width;
   out.height = height;
-  out.object_id.resize(pixel_count);
-  out.class_id.resize(pixel_count);
+  out.object_id.assign(pixel_count, 0);
+  out.class_id.assign(pixel_count, 0);
+  // Outside `within` the buffer holds the clear colour, code 0: only the drawn pixels are decoded.
+  const PixelBox whole{0, 0, width - 1, height - 1};
+  const PixelBox drawn = within == nullptr ? whole
+      : PixelBox{std::max(within->x0, 0), std::max(within->y0, 0), std::min(within->x1, width - 1), std::min(within->y1, height - 1)};
   // Neighbouring pixels mostly show the same primitive: decode a code once per run of equal codes.
   std::uint32_t run_code = 0;
   std::uint32_t run_object = 0;
   std::uint32_t run_class = 0;
-  for (std::size_t i = 0; i < pixel_count; ++i) {
-    const std::uint8_t* p = rgba + 4 * i;
-    const std::uint32_t code = p[0] | (static_cast<std::uint32_t>(p[1]) << 8) |
-                               (static_cast<std::uint32_t>(p[2]) << 16);
-    if (code != run_code) {
-      if (code > scene.primitives.size())
-        throw std::logic_error("render_labels: the label buffer holds an id no primitive has");
-      run_code = code;
-      run_object = code == 0 ? 0 : scene.primitives[code - 1].object_id;
-      run_class = code == 0 ? 0 : scene.primitives[code - 1].class_id;
+  for (int y = drawn.y0; y <= drawn.y1; ++y)
+    for (int x = drawn.x0; x <= drawn.x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * width + x;
+      const std::uint8_t* p = rgba + 4 * i;
+      const std::uint32_t code = p[0] | (static_cast<std::uint32_t>(p[1]) << 8) | (static_cast<std::uint32_t>(p[2]) << 16);
+      if (code != run_code) {
+        if (code > scene.primitives.size())
+          throw std::logic_error("render_labels: the label buffer holds an id no primitive has");
+        run_code = code;
+        run_object = code == 0 ? 0 : scene.primitives[code - 1].object_id;
+        run_class = code == 0 ? 0 : scene.primitives[code - 1].class_id;
+      }
+      out.object_id[i] = run_object;
+      out.class_id[i] = run_class;
     }
-    out.object_id[i] = run_object;
-    out.class_id[i] = run_class;
-  }
 
   if (!with_depth) {
     out.depth_m.clear();

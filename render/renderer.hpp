@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "render/camera.hpp"
+#include "render/coverage_bound.hpp"
 #include "render/image.hpp"
 #include "render/scene.hpp"
 
@@ -40,8 +41,11 @@ struct LabelImage {
 };
 
 // The label pass: flat, unlit, untextured ids, exact per pixel. Same geometry and rasterisation
-// as render_image, so labels line up with the image pixel for pixel.
+// as render_image, so labels line up with the image pixel for pixel. With `within`, only the
+// pixels inside it are drawn (each exactly as without it) and the others read as background: a
+// caller that needs only the cards passes the union of their covered_box.
 void render_labels(const Scene& scene, const CameraParams& camera,
-                   const Eigen::Isometry3d& world_from_camera, bool with_depth, LabelImage& out);
+                   const Eigen::Isometry3d& world_from_camera, bool with_depth, LabelImage& out,
+                   const PixelBox* within = nullptr);
 
 }  // namespace mite::render

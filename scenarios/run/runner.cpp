@@ -112,6 +112,16 @@ void run_frame_tasks(RunState& run, RobotRun& robot, bool with_labels) {
   }
 }
 
+// Where a card can be in this frame: the label pass is drawn only there, since its readers use
+// only the cards' pixels (TaskContext::labels).
+render::PixelBox where_cards_can_be(const RunState& run, const render::CameraParams& camera, const Eigen::Isometry3d& pose) {
+  render::PixelBox cards;
+  for (const auto& p : run.scene.primitives)
+    if (p.class_id > 0)
+      if (const auto box = render::covered_box(p, camera, pose)) cards = cards.united(*box);
+  return cards;
+}
+
 // One exposure: render what the camera sees now, add its noise, pay for the pixels read, then
 // the frame tasks: those without the label pass, then the pass when a task wants it, then those
 // that need it.
@@ -145,7 +155,8 @@ void expose_camera(RunState& run, RobotRun& robot) {
         break;
       }
     if (!wanted) return;
-    render::render_labels(run.scene, setup.config.camera, robot.frame_pose, /*with_depth=*/false, robot.labels);
+    const render::PixelBox cards = where_cards_can_be(run, setup.config.camera, robot.frame_pose);
+    render::render_labels(run.scene, setup.config.camera, robot.frame_pose, /*with_depth=*/false, robot.labels, &cards);
   }
   run_frame_tasks(run, robot, true);
 }

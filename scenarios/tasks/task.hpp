@@ -71,7 +71,9 @@ class TaskContext {
   // Whether any card could cover `min_pixels` of this frame (an upper bound, never an estimate:
   // when false, the label pass would find no such card, so it need not be made).
   virtual bool some_card_can_cover(std::int64_t min_pixels) const = 0;
-  // The label pass of this frame (made when a task wanted it: Task::wants_labels).
+  // The label pass of this frame (made when a task wanted it: Task::wants_labels), exact on
+  // every card's pixels; it is drawn only inside the cards' render::covered_box, so other
+  // objects outside those boxes read as background.
   virtual const render::LabelImage& labels() const = 0;
   // Starts one invocation of `work` now through the task's placement (priced, charged, the
   // battery's depletion predicted again); `on_result` runs when its result arrives or is lost.
