@@ -123,23 +123,22 @@ void BM_RenderLabels(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderLabels)->Args({160, 160, 0})->Args({160, 160, 1})->Unit(benchmark::kMicrosecond);
 
-// The demo world plus a copy of every primitive mirrored through the camera (so behind it),
-// against the demo world alone: primitives out of view are skipped before they reach GL.
-void BM_RenderGreyBehindTheCamera(benchmark::State& state) {
+// The demo world plus a copy of every primitive 200 m away (beyond the far plane, 50 m), against
+// the demo world alone: primitives out of the view volume are skipped before they reach GL.
+void BM_RenderGreyBeyondTheFarPlane(benchmark::State& state) {
   const bool with_copies = state.range(2) != 0;
   Scene scene = make_demo_scene(7);
-  const Eigen::Vector3d eye = demo_camera_pose().translation();
   if (with_copies) {
     const std::size_t n = scene.primitives.size();
     for (std::size_t i = 0; i < n; ++i) {
       Primitive copy = scene.primitives[i];
-      copy.world_from_object.translation() = 2.0 * eye - copy.world_from_object.translation();
+      copy.world_from_object.pretranslate(Eigen::Vector3d(200.0, 200.0, 0.0));
       scene.primitives.push_back(copy);
     }
   }
   render_grey_frames(state, scene);
 }
-BENCHMARK(BM_RenderGreyBehindTheCamera)->Args({160, 160, 0})->Args({160, 160, 1})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RenderGreyBeyondTheFarPlane)->Args({160, 160, 0})->Args({160, 160, 1})->Unit(benchmark::kMicrosecond);
 
 void BM_FrameHash(benchmark::State& state) {
   const Image image = make_image(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 1, 77);
