@@ -25,6 +25,7 @@ sim::Problems validate(const CostModel& model) {
   sim::require_non_negative(problems, "elementwise_op_pj", model.elementwise_op_pj);
   sim::require_non_negative(problems, "comparison_pj", model.comparison_pj);
   sim::require_non_negative(problems, "pixel_read_nj", model.pixel_read_nj);
+  sim::require_non_negative(problems, "range_reading_nj", model.range_reading_nj);
   sim::require_non_negative(problems, "radio_tx_nj_per_bit", model.radio_tx_nj_per_bit);
   sim::require_non_negative(problems, "radio_rx_nj_per_bit", model.radio_rx_nj_per_bit);
   if (!std::isfinite(model.networking_overhead) || model.networking_overhead < 1.0)

@@ -27,6 +27,9 @@ struct CostModel {
   double comparison_pj = 1.0;
   // nJ per pixel read: 10 uJ per 128x128 frame (Choy 2003) = 10'000 nJ / 16'384 pixels.
   double pixel_read_nj = 10'000.0 / (128.0 * 128.0);
+  // nJ per reading of a downward range sensor (robots/altimeter.hpp). ST VL53L1X datasheet:
+  // 16 mA average while ranging at 2.8 V over the shortest timing budget, 20 ms: 0.896 mJ.
+  double range_reading_nj = 16e-3 * 2.8 * 20e-3 * 1e9;
   // nJ per bit the radio sends (paper: 1 nJ/bit at 1 Mbit/s).
   double radio_tx_nj_per_bit = 1.0;
   // nJ per bit the radio receives. Assumption: the same as sending.

@@ -33,6 +33,7 @@ std::string_view unit_name(Unit unit) {
     case Unit::elementwise_op: return "elementwise_op";
     case Unit::comparison: return "comparison";
     case Unit::pixel_read: return "pixel_read";
+    case Unit::range_reading: return "range_reading";
     case Unit::bit_sent: return "bit_sent";
     case Unit::bit_received: return "bit_received";
     case Unit::mechanical_femtojoule: return "mechanical_fJ";
@@ -76,6 +77,8 @@ Femtojoules price(const Usage& usage, const CostModel& model) {
       return round_to_femtojoules(count * (model.comparison_pj * kFemtojoulesPerPicojoule));
     case Unit::pixel_read:
       return round_to_femtojoules(count * (model.pixel_read_nj * kFemtojoulesPerNanojoule));
+    case Unit::range_reading:
+      return round_to_femtojoules(count * (model.range_reading_nj * kFemtojoulesPerNanojoule));
     case Unit::bit_sent:
       return round_to_femtojoules(
           static_cast<double>(bits_on_air(usage.count, model.networking_overhead)) *
@@ -105,6 +108,10 @@ Usage comparison_usage(std::string component, std::int64_t comparisons) {
 
 Usage pixel_read_usage(std::string component, std::int64_t pixels) {
   return Usage{Category::sensing, std::move(component), Unit::pixel_read, pixels};
+}
+
+Usage range_reading_usage(std::string component, std::int64_t readings) {
+  return Usage{Category::sensing, std::move(component), Unit::range_reading, readings};
 }
 
 Usage radio_tx_usage(std::int64_t bits_sent) {

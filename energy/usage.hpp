@@ -31,6 +31,7 @@ enum class Unit : std::uint8_t {
   elementwise_op,
   comparison,
   pixel_read,
+  range_reading,  // one reading of a range sensor
   bit_sent,
   bit_received,
   mechanical_femtojoule,  // positive mechanical work delivered, in fJ
@@ -53,7 +54,7 @@ struct Usage {
 std::int64_t bits_on_air(std::int64_t bits_sent, double networking_overhead);
 
 // Joules of `usage` at `model`'s prices, rounded once to the nearest femtojoule:
-//   MACs, element-wise ops, comparisons: count * pJ price;   pixels: count * nJ price;
+//   MACs, element-wise ops, comparisons: count * pJ price;   pixels, range readings: count * nJ price;
 //   bits sent: bits_on_air(count, overhead) * tx nJ/bit;   bits received: count * rx nJ/bit;
 //   mechanical work: count / actuator_efficiency.
 // Throws std::invalid_argument for a negative count or a `nanosecond` usage.
@@ -64,6 +65,7 @@ Usage compute_usage(std::string component, Precision precision, std::int64_t mac
 Usage elementwise_usage(std::string component, std::int64_t ops);
 Usage comparison_usage(std::string component, std::int64_t comparisons);
 Usage pixel_read_usage(std::string component, std::int64_t pixels);
+Usage range_reading_usage(std::string component, std::int64_t readings);
 Usage radio_tx_usage(std::int64_t bits_sent);       // component "tx"
 Usage radio_rx_usage(std::int64_t bits_received);   // component "rx"
 // Positive mechanical work in joules, stored as the nearest femtojoule.

@@ -12,6 +12,7 @@ add_library(mite_robots
   bump_counter.cpp
   rig.cpp
   imu.cpp
+  altimeter.cpp
   camera_mount.cpp
   radio.cpp
   shared_channel.cpp

@@ -138,6 +138,22 @@ void World::add_obstacle(const ObstacleSpec& spec) {
   static_geoms_.push_back(geom);
 }
 
+std::optional<double> World::ray_distance(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                         double max_length_m) const {
+  dGeomID ray = dCreateRay(nullptr, max_length_m);
+  dGeomRaySet(ray, origin.x(), origin.y(), origin.z(), direction.x(), direction.y(), direction.z());
+  std::optional<double> nearest;
+  const int n = dSpaceGetNumGeoms(static_space_);
+  for (int i = 0; i < n; ++i) {
+    dContactGeom contact;
+    if (dCollide(ray, dSpaceGetGeom(static_space_, i), 1, &contact, sizeof(dContactGeom)) > 0 &&
+        (!nearest || contact.depth < *nearest))
+      nearest = contact.depth;  // a ray's contact depth is its distance from the ray's start
+  }
+  dGeomDestroy(ray);
+  return nearest;
+}
+
 namespace {
 struct CandidatePairs {
   std::vector<std::pair<dGeomID, dGeomID>> pairs;

@@ -135,6 +135,11 @@ class World {
   // The obstacle contacts of the last step (empty before the first).
   const std::vector<ObstacleContact>& obstacle_contacts() const { return obstacle_contacts_; }
 
+  // The distance from `origin` along the unit vector `direction` to the first static surface
+  // (the ground plane or an obstacle) within `max_length_m`; none if the ray meets nothing. Bodies
+  // are not seen. A range sensor's ray (robots/altimeter.hpp); it does not change the world.
+  std::optional<double> ray_distance(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_length_m) const;
+
   // Feeds every body's pose and velocities, in body order, into `hash`.
   void hash_state(StateHash& hash) const;
 

@@ -17,6 +17,15 @@
 //     (counted as made), plus one propagated interval per IMU interval re-integrated: the part
 //     of the sample that straddles measured_at (split in two), then every later sample.
 //   A measurement the estimator drops (too old, stale) costs only its search comparisons.
+//   - a height reading: kHeightMacs MACs and kHeightElementwiseOps element-wise ops (innovation:
+//     1 subtraction; gain / interval: 1 division), again whenever a correction replays it.
+//
+// Height readings (an altimeter's, correct_height) are absolute: they pull the estimate's height
+// and vertical velocity towards the reading (an alpha-beta filter: z += height_gain x r,
+// v_z += height_velocity_gain / interval x r, r the innovation, interval the time since the
+// previous reading). Once the estimator has taken one, pose corrections set only the horizontal
+// position and the attitude (a monocular pose's height drifts; the altimeter's does not), and a
+// correction's replay applies each buffered reading again after its sample.
 //
 // Deterministic handling of awkward measurements (counted in drops()):
 //   - older than the buffer (measured before its oldest state, about buffer_s before the newest
@@ -31,6 +40,7 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -44,17 +54,27 @@ namespace mite::estimate {
 
 inline constexpr std::int64_t kCorrectionMacs = 3;
 inline constexpr std::int64_t kCorrectionElementwiseOps = 4;
+inline constexpr std::int64_t kHeightMacs = 2;
+inline constexpr std::int64_t kHeightElementwiseOps = 2;
 
 struct EstimatorParams {
   double buffer_s = 5.0;       // IMU history kept for replay; (0, 3600] s
   double velocity_gain = 0.5;  // share of innovation / (time since the previous correction) added to the velocity; [0, 1]
-  sim::Problems validate() const;  // fields buffer_s, velocity_gain
+  double height_gain = 0.2;            // share of a height reading's innovation taken into the height; [0, 1]
+  double height_velocity_gain = 0.02;  // share of innovation / (time since the previous reading) added to v_z; [0, 1]
+  sim::Problems validate() const;  // fields buffer_s, velocity_gain, height_gain, height_velocity_gain
 };
 
 struct EstimatedState {
   sim::Time time = 0;
   Eigen::Vector3d position_m{0, 0, 0}, velocity_m_s{0, 0, 0};  // world frame
   Eigen::Quaterniond world_from_body = Eigen::Quaterniond::Identity();
+};
+
+// The estimate at a past time as the estimator knows it now, and what finding it cost.
+struct StateAt {
+  std::optional<EstimatedState> state;  // none before the buffer's oldest state
+  sim::OpCounts ops;
 };
 
 // Why measurements were dropped, so far.
@@ -73,19 +93,38 @@ class StateEstimator {
   // at measured_at becomes the measurement (velocity corrected by velocity_gain from the
   // position innovation), and the samples after measured_at are replayed to the newest one.
   sim::OpCounts correct(sim::Time measured_at, const Eigen::Isometry3d& world_from_body);
+  // A height of the body above the floor (world z) read at `measured_at`, at or after the newest
+  // IMU sample: taken into the newest state, and kept with the newest sample for replay.
+  sim::OpCounts correct_height(sim::Time measured_at, double height_m);
   const EstimatedState& current() const;
+  // The estimate at `t`, with every correction since replayed into it: the buffered state at or
+  // before t propagated over the part of the next sample up to t (past the newest sample, its
+  // readings held). Counted as a correction's prior is: the binary search's comparisons and at
+  // most one propagated interval.
+  StateAt state_at(sim::Time t) const;
 
   const EstimatorParams& params() const { return params_; }
   const EstimatorDrops& drops() const { return drops_; }
   std::int64_t corrections() const { return corrections_; }
+  std::int64_t height_readings() const { return height_readings_; }
   std::size_t buffered_samples() const { return entries_.size(); }
 
  private:
+  struct HeightReading {
+    double height_m = 0;
+    double interval_s = 0;  // since the previous reading (0: the first, no velocity correction)
+  };
   struct Entry {
     navigate::InertialSample sample;
     Eigen::Vector3d gravity_m_s2;
-    navigate::InertialState after;  // the estimate once this sample was taken in
+    navigate::InertialState after;  // the estimate once this sample (and its height reading) was taken in
+    std::vector<HeightReading> heights;  // readings taken after this sample, before the next
   };
+  void apply_height(navigate::InertialState& state, const HeightReading& reading, sim::OpCounts& ops) const;
+  // The index of the first buffered sample taken after t (binary search, comparisons counted),
+  // and the state at t from the one before it.
+  std::size_t first_sample_after(sim::Time t, sim::OpCounts& ops) const;
+  navigate::InertialState state_before(sim::Time t, std::size_t first_after, sim::OpCounts& ops) const;
   void trim();
   void publish(const navigate::InertialState& state);
 
@@ -98,6 +137,8 @@ class StateEstimator {
   EstimatedState current_;
   EstimatorDrops drops_;
   std::int64_t corrections_ = 0;
+  std::int64_t height_readings_ = 0;
+  std::optional<sim::Time> previous_height_time_;
 };
 
 }  // namespace mite::estimate

@@ -17,6 +17,7 @@
 #include "autonomy/navigate/visual_odometry.hpp"
 #include "render/exposure.hpp"
 #include "robots/camera_mount.hpp"
+#include "robots/altimeter.hpp"
 #include "robots/imu.hpp"
 #include "robots/quadrotor.hpp"
 #include "robots/radio.hpp"
@@ -32,14 +33,21 @@ struct Classifier;
 namespace mite::scenarios {
 
 // Where visual odometry's translation scale comes from: the distance the camera really moved
-// between frames (the classic KITTI monocular set-up), or the robot's own IMU, dead-reckoned
-// from the robot's true state at the first frame (autonomy/navigate/inertial_odometry.hpp).
-enum class ScaleSource { truth, imu };
+// between frames (the classic KITTI monocular set-up, an oracle), the robot's own IMU
+// dead-reckoned from its true state at the first frame (autonomy/navigate/inertial_odometry.hpp,
+// never corrected), or the robot's state estimate (its mission's estimator: IMU propagation
+// corrected by VO's own delivered poses, autonomy/estimate).
+enum class ScaleSource { truth, imu, estimate };
+const char* to_string(ScaleSource source);
 
 // Visual odometry on the robot's camera frames (autonomy/navigate).
 struct VisualOdometryConfig {
   navigate::VoParams params;  // camera intrinsics are the robot camera's
   ScaleSource scale_source = ScaleSource::truth;
+  // Scale source "estimate" on a robot whose mission reads the truth (state_source "truth", the
+  // oracle baseline): the state its controllers act on is the true one (set when the robot's
+  // tasks are linked).
+  bool controllers_read_truth = false;
 };
 
 // A classifier on the robot's camera frames: whenever a card fills enough of the view, the crop
@@ -122,6 +130,7 @@ struct RobotConfig {
   robots::RigParams rig;
   robots::RadioParams radio;  // the device; its link rates (sim::LinkParams) time placements
   std::optional<ImuConfig> imu;
+  std::optional<robots::AltimeterParams> altimeter;  // a downward range sensor, charged per reading
   std::optional<CameraSetup> camera;
   energy::CostModel prices;
   std::optional<energy::BatteryParams> battery;  // absent: an unlimited supply

@@ -218,6 +218,7 @@ ScenarioConfig build_config(const Json& doc, InputFiles& files, Problems& proble
                                      problems);
     robot.radio = read_radio(r.object("radio"), problems);
     robot.imu = read_imu(r.object("imu"), robot.kind == "walker" || robot.kind == "quadrotor", problems);
+    robot.altimeter = read_altimeter(r.object("altimeter"), problems);
     robot.camera = read_camera(r.object("camera"), devices.camera, problems);
     robot.tasks = read_tasks(r.array("tasks", 1000), robot.camera, files, classifiers, c, problems);
     for (std::size_t t = 0; t < robot.tasks.size(); ++t)

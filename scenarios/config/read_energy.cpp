@@ -19,6 +19,7 @@ energy::CostModel read_prices(ObjectReader o, Problems& problems, const energy::
   m.elementwise_op_pj = o.number("elementwise_op_pj", m.elementwise_op_pj, nn);
   m.comparison_pj = o.number("comparison_pj", m.comparison_pj, nn);
   m.pixel_read_nj = o.number("pixel_read_nj", m.pixel_read_nj, nn);
+  m.range_reading_nj = o.number("range_reading_nj", m.range_reading_nj, nn);
   m.radio_tx_nj_per_bit = o.number("radio_tx_nj_per_bit", m.radio_tx_nj_per_bit, nn);
   m.radio_rx_nj_per_bit = o.number("radio_rx_nj_per_bit", m.radio_rx_nj_per_bit, nn);
   m.networking_overhead = o.number("networking_overhead", m.networking_overhead, Range{1.0, 1e6, false, false});

@@ -216,6 +216,20 @@ robots::RadioParams read_radio(ObjectReader o, Problems& problems) {
   return r;
 }
 
+std::optional<robots::AltimeterParams> read_altimeter(ObjectReader o, Problems& problems) {
+  const std::size_t before = problems.messages.size();
+  robots::AltimeterParams p;
+  const bool enabled = o.boolean("enabled", false);
+  p.rate_hz = o.number("rate_hz", p.rate_hz, Range::left_open(0.0, 1000.0));
+  p.noise_sigma_m = o.number("noise_sigma_m", p.noise_sigma_m, Range::closed(0.0, 1.0));
+  p.min_range_m = o.number("min_range_m", p.min_range_m, Range::closed(0.0, 100.0));
+  p.max_range_m = o.number("max_range_m", p.max_range_m, Range::left_open(0.0, 100.0));
+  o.finish();
+  add_field_problems(problems, o.path(), before, p.validate());
+  if (!enabled) return std::nullopt;
+  return p;
+}
+
 std::optional<ImuConfig> read_imu(ObjectReader o, bool enabled_by_default, Problems& problems) {
   const std::size_t before = problems.messages.size();
   ImuConfig c;

@@ -24,5 +24,7 @@ ControlMode read_control(ObjectReader& robot);
 
 robots::RadioParams read_radio(ObjectReader radio, Problems& problems);
 std::optional<ImuConfig> read_imu(ObjectReader imu, bool enabled_by_default, Problems& problems);
+// /robots/N/altimeter: off unless enabled.
+std::optional<robots::AltimeterParams> read_altimeter(ObjectReader altimeter, Problems& problems);
 
 }  // namespace mite::scenarios

@@ -53,6 +53,15 @@ void link_tasks(RobotConfig& robot, const std::string& robot_path, Problems& pro
       kind.link(robot.tasks[t], robot, robot_path + "/tasks/" + std::to_string(t), problems);
 }
 
+const char* to_string(ScaleSource source) {
+  switch (source) {
+    case ScaleSource::imu: return "imu";
+    case ScaleSource::estimate: return "estimate";
+    case ScaleSource::truth: break;
+  }
+  return "truth";
+}
+
 VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<CameraSetup>& camera, InputFiles& files,
                                           Problems& problems) {
   const std::size_t before = problems.messages.size();
@@ -90,7 +99,8 @@ VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<C
     }
   }
   p.min_tracked = static_cast<std::size_t>(t.integer("min_tracked", 0, 0, 1'000'000));
-  vo.scale_source = t.choice("scale_source", "truth", {"truth", "imu"}) == "imu" ? ScaleSource::imu : ScaleSource::truth;
+  const std::string scale = t.choice("scale_source", "truth", {"truth", "imu", "estimate"});
+  vo.scale_source = scale == "imu" ? ScaleSource::imu : scale == "estimate" ? ScaleSource::estimate : ScaleSource::truth;
   ObjectReader klt = t.object("klt");
   p.klt.tracker = klt.choice("tracker", "mite", {"mite", "opencv"}) == "opencv" ? navigate::KltTracker::opencv
                                                                                : navigate::KltTracker::mite;

@@ -89,8 +89,9 @@ KittiVoConfig load_kitti_vo_file(const std::string& path, const std::vector<std:
   InputFiles files(base_dir);  // a SLIPD mask is read as a scenario's is: bounded, resolved against this file
   c.visual_odometry = read_visual_odometry(vo, camera, files, problems);
   vo.finish();
-  if (c.visual_odometry.scale_source == ScaleSource::imu)
-    problems.add("/visual_odometry/scale_source", "\"imu\" needs a robot's IMU; a KITTI sequence run takes its scale from the poses (\"truth\")");
+  if (c.visual_odometry.scale_source != ScaleSource::truth)
+    problems.add("/visual_odometry/scale_source", std::string("\"") + to_string(c.visual_odometry.scale_source) +
+                                                      "\" needs a robot (its IMU or state estimate); a KITTI sequence run takes its scale from the poses (\"truth\")");
   c.prices = read_prices(root.object("prices"), problems);
   ObjectReader outputs = root.object("outputs");
   c.output_dir = outputs.string("dir", c.output_dir);

@@ -61,6 +61,12 @@ void TaskHost::set_feedback(const estimate::EstimatedState& state) {
   robot_.model->set_feedback(state);
 }
 
+estimate::StateAt TaskHost::estimate_at(sim::Time t) const {
+  for (const auto& slot : robot_.task_slots)
+    if (estimate::StateAt at = slot.task->estimate_at(t); at.state) return at;
+  return {};
+}
+
 void TaskHost::command(const MotionCommand& command) {
   if (!robot_.external_commands) robot_.model->command(command);
 }

@@ -13,6 +13,7 @@
 #include "render/camera.hpp"
 #include "render/image.hpp"
 #include "render/renderer.hpp"
+#include "robots/altimeter.hpp"
 #include "robots/imu.hpp"
 #include "robots/shared_channel.hpp"
 #include "scenarios/config/config.hpp"
@@ -49,6 +50,7 @@ class TaskHost final : public TaskContext {
   void deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) override;
   void deliver_answer(const ClassAnswer& answer) override;
   void set_feedback(const estimate::EstimatedState& state) override;
+  estimate::StateAt estimate_at(sim::Time t) const override;
   void command(const MotionCommand& command) override;
   std::int64_t bumps() const override;
   double battery_left_j() const override;
@@ -79,6 +81,7 @@ struct RobotRun {
   sim::BodyIndex body = 0;
   std::unique_ptr<energy::EnergyAccount> account;
   std::optional<robots::Imu> imu;
+  std::optional<robots::Altimeter> altimeter;
   std::unique_ptr<sim::RandomStream> radio_loss;
   std::map<std::string, energy::Femtojoules> work_charged;  // per actuator, to charge only what is new
   std::optional<render::CameraState> camera;

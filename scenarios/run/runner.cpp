@@ -102,6 +102,22 @@ void observe_imu(RunState& run, RobotRun& robot) {
   if (run.imu_observer) run.imu_observer(robot, *sample);
 }
 
+// A downward range reading when one is due: the ray from the body's origin along its -z axis to
+// the first static surface, the reading's noise and limits (robots/altimeter.hpp), charged per
+// reading (sensing/altimeter), handed to the robot's tasks.
+void observe_altimeter(RunState& run, RobotRun& robot) {
+  if (!robot.altimeter || !robot.altimeter->due(run.scheduler.now())) return;
+  const sim::BodyState body = run.world->body_state(robot.body);
+  const Eigen::Vector3d down = body.pose.orientation.normalized() * Eigen::Vector3d(0, 0, -1);
+  const std::optional<double> range = run.world->ray_distance(body.pose.position, down, 2.0 * robot.altimeter->params().max_range_m);
+  const robots::AltimeterReading reading = robot.altimeter->read(run.scheduler.now(), range);
+  run.trace.record(reading.time, robot.config->name, "altimeter", {reading.range_m.value_or(-1.0)});
+  robot.account->charge(run.scheduler.now(), energy::range_reading_usage("altimeter", 1));
+  reschedule_depletion(run, robot);
+  if (!robot.alive) return;
+  for (auto& slot : robot.task_slots) slot.task->on_altimeter(*slot.host, reading);
+}
+
 // Runs the robot's frame tasks with or without the label pass, in their configured order.
 void run_frame_tasks(RunState& run, RobotRun& robot, bool with_labels) {
   for (auto& slot : robot.task_slots) {
@@ -162,6 +178,7 @@ void start_robot(RunState& run, RobotRun& robot, const RobotConfig& config) {
     robot.imu.emplace(config.imu->params, sim::RandomStream(run.config->seed, "robot/" + config.name + "/imu"));
     if (config.imu->power_w > 0.0) robot.account->set_draw(0, energy::Category::sensing, "imu", config.imu->power_w);
   }
+  if (config.altimeter) robot.altimeter.emplace(*config.altimeter, sim::RandomStream(run.config->seed, "robot/" + config.name + "/altimeter"));
   if (config.camera) robot.camera.emplace(render::start_camera(config.camera->config, run.config->seed, "robot/" + config.name + "/camera"));
   if (config.prices.idle_power_w > 0.0) robot.account->set_draw(0, energy::Category::idle, "base", config.prices.idle_power_w);
   if (config.prices.actuator_static_power_w > 0.0)
@@ -255,6 +272,7 @@ ScenarioRun::Impl::Impl(const ScenarioConfig& scenario, const RunOptions& run_op
       robot.model->after_step();
       charge_actuation(run, robot);
       observe_imu(run, robot);
+      observe_altimeter(run, robot);
     }
   }, kPriorityPhysics);
   run.scheduler.every(config.outputs.state_interval, 0, [&] { sample_state(run); }, kPriorityStateSample);

@@ -42,6 +42,10 @@ constexpr std::int64_t kSightingFilterComparisons = 6;
 // An inspection gives up after this long, and dwells this many periods once there.
 constexpr sim::Time kInspectionTimeout = 15 * sim::kSecond;
 constexpr int kInspectionDwellPeriods = 15;
+// A range reading turned into a height: qx^2, qy^2 and the range's product (3 MACs), the sum's
+// doubling and the subtraction from 1 (2 element-wise ops).
+constexpr std::int64_t kRangeToHeightMacs = 3;
+constexpr std::int64_t kRangeToHeightElementwiseOps = 2;
 
 class MissionTask : public Task {
  public:
@@ -66,10 +70,30 @@ class MissionTask : public Task {
     while (!history_.empty() && history_.front().time < s.time - sim::from_seconds(m_.estimator_buffer_s)) history_.pop_front();
   }
 
+  // The altimeter's range along the body's -z axis, turned into the body's height above the floor
+  // (the world's plane z = 0, under a body clear of obstacles) with the estimated attitude (the z component of the body's -z axis: 1 - 2 (qx^2 + qy^2)).
+  void on_altimeter(TaskContext& c, const robots::AltimeterReading& reading) override {
+    if (phase_ == Phase::ended || !estimator_ || !reading.range_m) return;
+    const Eigen::Quaterniond& q = estimator_->current().world_from_body;
+    const double height = *reading.range_m * (1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
+    ops_.macs_fp32 += kRangeToHeightMacs;
+    ops_.elementwise_ops += kRangeToHeightElementwiseOps;
+    ops_ += estimator_->correct_height(reading.time, height);
+    c.set_feedback(feedback(c));
+  }
+
   void on_pose(TaskContext& c, sim::Time measured_at, const Eigen::Isometry3d& world_from_body) override {
     if (phase_ == Phase::ended || !estimator_) return;
     ops_ += estimator_->correct(measured_at, m_.ground_robot ? on_floor(world_from_body, floor_height_m_) : world_from_body);
     c.set_feedback(feedback(c));
+  }
+
+  // The estimate at t with the corrections since replayed (a ground robot's held to the floor).
+  estimate::StateAt estimate_at(sim::Time t) const override {
+    if (!estimator_ || phase_ == Phase::ended) return {};
+    estimate::StateAt at = estimator_->state_at(t);
+    if (at.state && m_.ground_robot) at.state = on_floor(*at.state, floor_height_m_);
+    return at;
   }
 
   void on_answer(TaskContext&, const ClassAnswer& answer) override {
@@ -122,7 +146,7 @@ class MissionTask : public Task {
     context_ = &c;
     floor_height_m_ = c.body_state().pose.position.z();
     if (m_.state_source == StateSource::estimate)
-      estimator_.emplace(true_state(c.body_state()), estimate::EstimatorParams{m_.estimator_buffer_s, m_.velocity_gain});
+      estimator_.emplace(true_state(c.body_state()), estimate::EstimatorParams{m_.estimator_buffer_s, m_.velocity_gain, m_.height_gain, m_.height_velocity_gain});
   }
 
   static estimate::EstimatedState true_state(const sim::BodyState& s) {

@@ -82,6 +82,8 @@ MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
   ObjectReader estimator = t.object("estimator");
   m.estimator_buffer_s = estimator.number("buffer_s", m.estimator_buffer_s, Range::left_open(0.0, 600.0));
   m.velocity_gain = estimator.number("velocity_gain", m.velocity_gain, Range::closed(0.0, 1.0));
+  m.height_gain = estimator.number("height_gain", m.height_gain, Range::closed(0.0, 1.0));
+  m.height_velocity_gain = estimator.number("height_velocity_gain", m.height_velocity_gain, Range::closed(0.0, 1.0));
   estimator.finish();
 
   if (context.camera) {

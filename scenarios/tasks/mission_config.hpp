@@ -57,6 +57,8 @@ struct MissionConfig {
   int sector = 0, sectors = 1;
   double estimator_buffer_s = 5.0;
   double velocity_gain = 0.5;
+  double height_gain = 0.2;            // altimeter readings (estimator/height_gain, height_velocity_gain)
+  double height_velocity_gain = 0.02;
   // From the rest of the scenario: the robot's camera (coverage footprint, card bearing), the
   // obstacles (map "known"), the cards (scoring only).
   int camera_width = 0, camera_height = 0;

@@ -21,6 +21,7 @@
 #include "energy/usage.hpp"
 #include "render/image.hpp"
 #include "render/renderer.hpp"
+#include "robots/altimeter.hpp"
 #include "robots/imu.hpp"
 #include "scenarios/config/config.hpp"
 #include "scenarios/config/json_reader.hpp"
@@ -86,6 +87,9 @@ class TaskContext {
   virtual void deliver_answer(const ClassAnswer& answer) = 0;
   // The state the robot's controllers act on from now on, and where they steer it to.
   virtual void set_feedback(const estimate::EstimatedState& state) = 0;
+  // The robot's state estimate at `t` as it knows it now (every correction since replayed into
+  // it), from the task that keeps it (Task::estimate_at: the mission's); none without one.
+  virtual estimate::StateAt estimate_at(sim::Time t) const = 0;
   virtual void command(const MotionCommand& command) = 0;
   // Contacts with obstacles the robot's body reported so far.
   virtual std::int64_t bumps() const = 0;
@@ -129,9 +133,13 @@ class Task {
   virtual bool wants_labels(const TaskContext&) const { return false; }
   // Every IMU sample the robot's IMU takes (after the physics step that made it).
   virtual void on_imu(TaskContext&, const robots::ImuSample&, const Eigen::Vector3d& /*gravity_m_s2*/) {}
+  // Every reading the robot's altimeter takes (after the IMU's sample of the same step).
+  virtual void on_altimeter(TaskContext&, const robots::AltimeterReading&) {}
   // Another task of the robot delivered a result (TaskContext::deliver_pose, deliver_answer).
   virtual void on_pose(TaskContext&, sim::Time /*measured_at*/, const Eigen::Isometry3d& /*world_from_body*/) {}
   virtual void on_answer(TaskContext&, const ClassAnswer&) {}
+  // The robot's state estimate at `t`, if this task keeps one (TaskContext::estimate_at).
+  virtual estimate::StateAt estimate_at(sim::Time) const { return {}; }
   // Another robot's card arrived (TaskContext::share_card).
   virtual void on_shared_card(TaskContext&, const SharedCard&) {}
   // Its row in report.json's robots[].SECTION (TaskKind::report_section); null for none.

@@ -14,12 +14,21 @@
 #include "render/camera.hpp"
 #include "robots/camera_mount.hpp"
 #include "scenarios/config/read_tasks.hpp"
+#include "scenarios/tasks/mission_config.hpp"
 #include "scenarios/tasks/numeric_guards.hpp"
 #include "scenarios/tasks/task.hpp"
 #include "scenarios/tasks/vo_metrics.hpp"
 
 namespace mite::scenarios {
 namespace {
+
+// Scale source "estimate", per frame (counted by hand, besides the estimator's own counts of
+// finding the two states): the camera's position from each estimated body pose (the
+// quaternion's rotation matrix, 12 products; the mount's lever arm rotated, 9; the position
+// added, 3 element-wise), the displacement between them (3 subtractions) and its length (3 MACs,
+// a square root).
+constexpr std::int64_t kEstimateScaleMacs = 2 * (12 + 9) + 3;
+constexpr std::int64_t kEstimateScaleElementwiseOps = 2 * 3 + 3 + 1;
 
 class VisualOdometryTask : public Task {
  public:
@@ -34,6 +43,7 @@ class VisualOdometryTask : public Task {
     // from the distance the robot's IMU says it moved, dead-reckoned from its state at the first frame.
     double scale = truth_.empty() ? 0.0 : (truth.translation() - truth_.back().translation()).norm();
     std::uint64_t inertial_samples = 0;
+    sim::OpCounts estimate_ops;
     if (settings_->scale_source == ScaleSource::imu) {
       if (!inertial_) {
         const sim::BodyState body = context.body_state();
@@ -46,6 +56,8 @@ class VisualOdometryTask : public Task {
       inertial_camera_position_ = camera;
       inertial_samples = inertial_->samples - inertial_samples_charged_;
       inertial_samples_charged_ = inertial_->samples;
+    } else if (settings_->scale_source == ScaleSource::estimate && !settings_->controllers_read_truth) {
+      scale = truth_.empty() ? 0.0 : estimate_scale(context, estimate_ops);
     }
     const render::Image& frame = context.frame();
     const cv::Mat image(frame.height, frame.width, CV_8UC1, const_cast<std::uint8_t*>(frame.pixels.data()));
@@ -65,6 +77,7 @@ class VisualOdometryTask : public Task {
     energy::TaskWork work;
     work.compute = step.work.ops();
     work.compute.macs_fp32 += static_cast<std::int64_t>(inertial_samples * navigate::kInertialMacsPerSample);
+    work.compute += estimate_ops;
     work.input_bits = static_cast<std::int64_t>(frame.pixels.size()) * 8;  // the frame goes up
     work.output_bits = 12 * 32;                                            // a 3x4 float pose comes back
     const navigate::Pose pose = step.pose;
@@ -96,7 +109,7 @@ class VisualOdometryTask : public Task {
     const std::string csv = "trajectory_" + outputs.robot_name() + "_" + config_->name + ".csv";
     nlohmann::json row = {{"task", config_->name},
                           {"detector", navigate::to_string(settings_->params.detector.kind)},
-                          {"scale_source", settings_->scale_source == ScaleSource::imu ? "imu" : "truth"},
+                          {"scale_source", to_string(settings_->scale_source)},
                           {"frames", frames},
                           {"poses_delivered", std::count(pose_delivered_.begin(), pose_delivered_.end(), true)},
                           {"poses_lost", poses_lost_},
@@ -118,6 +131,24 @@ class VisualOdometryTask : public Task {
   }
 
  private:
+  // Scale source "estimate": how far the camera moved from the previous frame to this one in the
+  // robot's state estimate as it knows both now (its mission's: IMU propagation from the newest
+  // correction, VO's own delivered poses among them), so a correction that arrived between the
+  // frames moves both ends and does not enter the scale as a jump (fed back, such jumps grew
+  // without bound). No estimate at either frame: 0 (the pose is held).
+  double estimate_scale(const TaskContext& context, sim::OpCounts& ops) const {
+    const estimate::StateAt then = context.estimate_at(times_.back()), now = context.estimate_at(context.now());
+    ops += then.ops;
+    ops += now.ops;
+    if (!then.state || !now.state) return 0.0;
+    const auto camera = [&](const estimate::EstimatedState& s) -> Eigen::Vector3d {
+      return robots::world_from_camera(sim::Pose{s.position_m, s.world_from_body}, context.camera_mount()).translation();
+    };
+    ops.macs_fp32 += kEstimateScaleMacs;
+    ops.elementwise_ops += kEstimateScaleElementwiseOps;
+    return (camera(*now.state) - camera(*then.state)).norm();
+  }
+
   // VO's pose (the camera's optical frame in the first frame's) as the body's pose in the world:
   // the first frame's camera pose is where the robot started (its known start pose and mount).
   Eigen::Isometry3d world_from_body(const navigate::Pose& pose, const robots::CameraMount& mount) const {
@@ -160,12 +191,24 @@ void read_visual_odometry_task(ObjectReader& task, TaskReadContext& c, TaskConfi
   config.visual_odometry = read_visual_odometry(task, c.camera, c.files, c.problems);
 }
 
+// Scale source "estimate" reads the state the robot's mission gives its controllers.
+void link_visual_odometry(TaskConfig& task, const RobotConfig& robot, const std::string& path, Problems& problems) {
+  VisualOdometryConfig& vo = *task.visual_odometry;
+  if (vo.scale_source != ScaleSource::estimate) return;
+  const auto mission = std::find_if(robot.tasks.begin(), robot.tasks.end(), [](const TaskConfig& t) { return t.kind == "mission"; });
+  if (mission == robot.tasks.end()) {
+    problems.add(path + "/scale_source", "\"estimate\" needs the robot's state estimate, which its mission task keeps, and this robot has none (use \"truth\" or \"imu\")");
+    return;
+  }
+  if (const auto* m = std::any_cast<MissionConfig>(&mission->settings)) vo.controllers_read_truth = m->state_source == StateSource::truth;
+}
+
 }  // namespace
 
 TaskKind task_kind_visual_odometry() {
   return {.name = "visual_odometry", .trigger = TaskTrigger::camera_frame, .report_section = "navigation",
           .needs_labels = false, .stage = Stage::visual_odometry, .read = read_visual_odometry_task,
-          .make = make_task<VisualOdometryTask>, .link = {}, .ends_run = false};
+          .make = make_task<VisualOdometryTask>, .link = link_visual_odometry, .ends_run = false};
 }
 
 }  // namespace mite::scenarios

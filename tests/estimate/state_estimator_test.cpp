@@ -210,14 +210,116 @@ TEST(StateEstimator, PerfectPosesKeepTheEstimateOnTheTruth) {
   EXPECT_LT(worst_error_after_settling(true, 100 * sim::kMillisecond), 1e-4);
 }
 
+// Height readings of a body at rest 0.4 m above the floor whose accelerometer reads 0.3 m/s^2 too
+// much upwards (kForce's z): dead reckoning climbs 0.5 x 0.3 x 5^2 = 3.75 m in 5 s. An
+// alpha-beta filter's steady lag under a constant acceleration error a is e = a T^2 / beta before
+// a reading (T the reading interval): 0.3 x 0.02^2 / 0.02 = 6 mm at the default gains and 50 Hz,
+// (1 - alpha) e = 4.8 mm after it; its velocity settles where the position step alpha e cancels
+// the drift between readings: v = (alpha e - a T^2 / 2) / T = 0.057 m/s.
+double height_error_after(sim::Time duration, bool with_heights, StateEstimator& estimator) {
+  for (sim::Time t = kImuPeriod; t <= duration; t += kImuPeriod) {
+    estimator.add_imu(still_sample(t), kGravity);
+    if (with_heights && t % (20 * sim::kMillisecond) == 0) estimator.correct_height(t, 0.4);
+  }
+  return std::abs(estimator.current().position_m.z() - 0.4);
+}
+
+EstimatedState at_height(double z) {
+  EstimatedState s;
+  s.position_m.z() = z;
+  return s;
+}
+
+TEST(StateEstimator, HeightReadingsHoldTheHeightAgainstAnAccelerometerBias) {
+  StateEstimator dead_reckoning(at_height(0.4), EstimatorParams{});
+  EXPECT_GT(height_error_after(5 * sim::kSecond, false, dead_reckoning), 3.0);
+  StateEstimator with_altimeter(at_height(0.4), EstimatorParams{});
+  const double error = height_error_after(5 * sim::kSecond, true, with_altimeter);
+  EXPECT_NEAR(error, 0.8 * 0.006, 2e-4);  // the lag the formula predicts, not an estimate pinned to the reading
+  EXPECT_NEAR(with_altimeter.current().velocity_m_s.z(), (0.2 * 0.006 - 0.5 * 0.3 * 0.02 * 0.02) / 0.02, 0.002);
+  EXPECT_EQ(with_altimeter.height_readings(), 250);
+  // Each reading: the filter's arithmetic, counted.
+  StateEstimator one(at_height(0.4), EstimatorParams{});
+  one.add_imu(still_sample(kImuPeriod), kGravity);
+  const sim::OpCounts ops = one.correct_height(kImuPeriod, 0.5);
+  EXPECT_EQ(ops.macs_fp32, kHeightMacs);
+  EXPECT_EQ(ops.elementwise_ops, kHeightElementwiseOps);
+}
+
+// Once the altimeter owns the height, a pose whose height drifted (a monocular pose's does) sets
+// the horizontal position and the attitude only.
+TEST(StateEstimator, APoseAfterHeightReadingsSetsOnlyTheHorizontalPosition) {
+  StateEstimator estimator(at_height(0.4), EstimatorParams{});
+  height_error_after(sim::kSecond, true, estimator);
+  const double z_before = estimator.current().position_m.z();
+  estimator.correct(sim::kSecond, pose({1.0, 2.0, 3.0}, 0.3));
+  EXPECT_DOUBLE_EQ(estimator.current().position_m.x(), 1.0);
+  EXPECT_DOUBLE_EQ(estimator.current().position_m.y(), 2.0);
+  EXPECT_DOUBLE_EQ(estimator.current().position_m.z(), z_before);
+  // Without height readings the same pose sets the height too.
+  StateEstimator no_altimeter(at_height(0.4), EstimatorParams{});
+  feed(no_altimeter, 0, sim::kSecond);
+  no_altimeter.correct(sim::kSecond, pose({1.0, 2.0, 3.0}, 0.3));
+  EXPECT_DOUBLE_EQ(no_altimeter.current().position_m.z(), 3.0);
+}
+
+// A late pose replays the buffered samples and the height readings between them: the estimate
+// is the one the same pose would have given had it arrived at once.
+TEST(StateEstimator, ALatePoseReplaysTheHeightReadingsAfterIt) {
+  const sim::Time m = 740 * sim::kMillisecond, t = 1500 * sim::kMillisecond;
+  const Eigen::Isometry3d measured = pose({0.5, -0.2, 0.9}, 0.2);
+  const auto step = [](StateEstimator& e, sim::Time at) {
+    e.add_imu(still_sample(at), kGravity);
+    if (at % (20 * sim::kMillisecond) == 0) e.correct_height(at, 0.4 + 0.1 * sim::to_seconds(at));
+  };
+  StateEstimator late(at_height(0.4), EstimatorParams{}), at_once(at_height(0.4), EstimatorParams{});
+  for (sim::Time at = kImuPeriod; at <= t; at += kImuPeriod) {
+    step(late, at);
+    step(at_once, at);
+    if (at == m) at_once.correct(m, measured);
+  }
+  const sim::OpCounts ops = late.correct(m, measured);
+  EXPECT_LT((late.current().position_m - at_once.current().position_m).norm(), 1e-12);
+  EXPECT_LT((late.current().velocity_m_s - at_once.current().velocity_m_s).norm(), 1e-12);
+  // The replay: 76 samples after m and the 38 readings among them, each counted again.
+  EXPECT_EQ(ops.macs_fp32, kCorrectionMacs + 52 * 76 + kHeightMacs * 38);
+}
+
+// The estimate at a past time as known now: a correction measured at a sample's very time is
+// the state at that time (the sample's own stored state is the one before it), later times carry
+// it forward, and a time before the buffer has none. VO's "estimate" scale takes the displacement
+// between two frames this way; reading the stale state there fed each correction back into the
+// next frame's scale as a jump, and the explore mission's estimate grew to 1e111 m.
+TEST(StateEstimator, StateAtATimeReplaysTheCorrectionsSince) {
+  StateEstimator estimator(EstimatedState{}, EstimatorParams{});
+  feed(estimator, 0, sim::kSecond);
+  const sim::Time m = 500 * sim::kMillisecond;  // a sample's time
+  estimator.correct(m, pose({1.0, 2.0, 3.0}, 0.0));
+  const StateAt at_fix = estimator.state_at(m);
+  ASSERT_TRUE(at_fix.state.has_value());
+  EXPECT_EQ(at_fix.state->position_m, Eigen::Vector3d(1.0, 2.0, 3.0));
+  EXPECT_EQ(at_fix.ops.macs_fp32, 0);  // no propagation: the fix is the state at m
+  EXPECT_GE(at_fix.ops.comparisons, 6);
+  const StateAt now = estimator.state_at(sim::kSecond);
+  ASSERT_TRUE(now.state.has_value());
+  EXPECT_LT((now.state->position_m - estimator.current().position_m).norm(), 1e-15);
+  const StateAt between = estimator.state_at(995 * sim::kMillisecond);  // inside (0.99, 1.00]
+  EXPECT_EQ(between.ops.macs_fp32, 52);
+  EXPECT_FALSE(StateEstimator(EstimatedState{sim::kSecond}, EstimatorParams{}).state_at(0).state.has_value());
+}
+
 TEST(StateEstimator, ParamsAreValidated) {
   EstimatorParams bad;
   bad.buffer_s = 0.0;
   bad.velocity_gain = 1.5;
+  bad.height_gain = -0.1;
+  bad.height_velocity_gain = 2.0;
   const sim::Problems problems = bad.validate();
-  ASSERT_EQ(problems.size(), 2u);
+  ASSERT_EQ(problems.size(), 4u);
   EXPECT_NE(problems[0].find("buffer_s"), std::string::npos);
   EXPECT_NE(problems[1].find("velocity_gain"), std::string::npos);
+  EXPECT_NE(problems[2].find("height_gain"), std::string::npos);
+  EXPECT_NE(problems[3].find("height_velocity_gain"), std::string::npos);
   EXPECT_THROW(StateEstimator(EstimatedState{}, bad), std::invalid_argument);
 }
 

@@ -5,6 +5,7 @@ mite_add_test(robots_tests
     quadrotor_test.cpp
     rig_test.cpp
     imu_test.cpp
+    altimeter_test.cpp
     radio_test.cpp
     shared_channel_test.cpp
     camera_mount_test.cpp

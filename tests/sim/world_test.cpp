@@ -184,3 +184,24 @@ TEST(World, SixtyFourBitSeedsGiveOdeDistinctSeeds) {
   EXPECT_EQ(seen.size(), 65u);
   EXPECT_EQ(ode_random_seed(12345), ode_random_seed(12345));
 }
+
+// A range sensor's ray: the floor straight down, longer when tilted (h / cos), an obstacle's top
+// when over it, nothing beyond the ray's length, and bodies are not seen.
+TEST(World, ARayMeetsTheFloorAndObstacleTopsButNotBodies) {
+  World w(WorldParams{});
+  ObstacleSpec crate;
+  crate.name = "crate";
+  crate.shape.kind = ShapeKind::box;
+  crate.shape.size = {0.3, 0.3, 0.3};
+  crate.pose.position = {1.0, 0.0, 0.15};
+  w.add_obstacle(crate);
+  w.add_body(sphere(0.2));  // below the first ray's start: not seen
+  const Eigen::Vector3d down(0, 0, -1);
+  EXPECT_NEAR(w.ray_distance({0, 0, 0.4}, down, 2.0).value_or(-1), 0.4, 1e-12);
+  const double tilt = 0.3;
+  EXPECT_NEAR(w.ray_distance({0, 0, 0.4}, Eigen::Vector3d(std::sin(tilt), 0, -std::cos(tilt)), 2.0).value_or(-1),
+              0.4 / std::cos(tilt), 1e-12);
+  EXPECT_NEAR(w.ray_distance({1.0, 0.05, 0.4}, down, 2.0).value_or(-1), 0.1, 1e-12);
+  EXPECT_FALSE(w.ray_distance({0, 0, 0.4}, down, 0.3).has_value());
+  EXPECT_FALSE(w.ray_distance({0, 0, 0.4}, Eigen::Vector3d(0, 0, 1), 2.0).has_value());
+}
