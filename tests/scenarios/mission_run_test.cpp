@@ -26,13 +26,15 @@ const std::string kMission = "/robots/0/tasks/2";
 
 struct MissionRunResult {
   json report;
-  json mission;  // robots[0].mission[0]
+  json mission;               // robots[0].mission[0]
+  std::vector<json> answers;  // the classifier's delivered answers (trace "class" records), with trace=true
 };
 
-MissionRunResult run_explore(const std::vector<std::string>& sets) {
+MissionRunResult run_explore(const std::vector<std::string>& sets, bool trace = false) {
   const std::string out = mite::testing::make_temp_dir("mission_run") + "/out";
   std::vector<std::string> args = {MITE_BINARY, "run", std::string(MITE_SOURCE_DIR) + "/scenarios/examples/explore.json", "--out", out,
                                    "--quiet"};
+  if (trace) args.push_back("--trace");
   for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
   const auto r = run_process(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -40,6 +42,14 @@ MissionRunResult run_explore(const std::vector<std::string>& sets) {
   MissionRunResult run;
   run.report = json::parse(read_text_file(out + "/report.json"));
   run.mission = run.report["robots"][0]["mission"][0];
+  if (trace) {
+    std::ifstream lines(out + "/trace.jsonl");
+    for (std::string line; std::getline(lines, line);)
+      if (line.find("\"class\"") != std::string::npos) {
+        json record = json::parse(line);
+        if (record["kind"] == "class") run.answers.push_back(std::move(record));
+      }
+  }
   std::filesystem::remove_all(out);
   return run;
 }
@@ -137,8 +147,43 @@ TEST(MissionRun, InspectingASightingGivesTheClassifierMoreViewsOfTheCards) {
   const MissionRunResult passing = run_explore({kMission + "/state_source=\"truth\""});
   const MissionRunResult looking = run_explore({kMission + "/state_source=\"truth\"", kMission + "/inspect_m=0.45"});
   ASSERT_FALSE(looking.mission.is_null());
-  EXPECT_GT(answers(looking), answers(passing));  // seed 9: 238 -> 273
+  EXPECT_GT(answers(looking), answers(passing));  // seed 9: 197 -> 242
   EXPECT_EQ(looking.mission["end"], "home");
+}
+
+// The shipped search succeeds on its own seed (9), on the robot's estimate and on the truth: both
+// targets ("Ankle boot", "Dress": the classes the shipped classifier names from the oblique,
+// 16-pixel views, docs/RESULTS.md) found where their cards are, no false find, home. Each find
+// comes after the classifier delivered frames_to_confirm (4) answers of that class for that card:
+// a find is earned from what the robot saw, never before it saw it.
+TEST(MissionRun, TheShippedSearchFindsBothTargetsAfterSeeingThem) {
+  for (const char* source : {"estimate", "truth"}) {
+    SCOPED_TRACE(source);
+    const MissionRunResult r = run_explore({kMission + "/state_source=\"" + std::string(source) + "\""}, true);
+    ASSERT_FALSE(r.mission.is_null());
+    EXPECT_TRUE(r.mission["success"].get<bool>()) << r.mission["finds"].dump();
+    EXPECT_EQ(r.mission["end"], "home");
+    EXPECT_EQ(r.mission["targets_found"], 2);
+    EXPECT_EQ(r.mission["false_finds"], 0);
+    const json& classes = r.report["robots"][0]["classification"][0]["classes"];
+    ASSERT_EQ(r.mission["targets"].size(), 2u);
+    for (const auto& target : r.mission["targets"]) {
+      ASSERT_TRUE(target["found"].get<bool>()) << target.dump();
+      const auto label = static_cast<double>(std::find(classes.begin(), classes.end(), target["class"]) - classes.begin());
+      const double found_at = target["time_to_find_s"].get<double>();
+      double first_seen = -1.0;
+      int before_find = 0;  // answers of the target's class for a card of that class, delivered by the find
+      for (const auto& a : r.answers)
+        if (a["values"][2].get<double>() == label && a["values"][3].get<double>() == label) {
+          const double at = a["t_ns"].get<double>() * 1e-9;
+          if (first_seen < 0) first_seen = at;
+          if (at <= found_at + 1e-9) ++before_find;
+        }
+      EXPECT_GE(first_seen, 0.0) << target.dump();
+      EXPECT_GT(found_at, first_seen) << target.dump();
+      EXPECT_GE(before_find, 4) << target.dump();
+    }
+  }
 }
 
 // A sweep of missions (placement x seed) gives the same results at -j 1 and -j 2.
