@@ -152,7 +152,8 @@ class MissionTask : public Task {
       if (a.u_min <= 0 || a.v_min <= 0 || a.u_max >= m_.camera_width - 1 || a.v_max >= m_.camera_height - 1) continue;
       const estimate::EstimatedState then = estimator_ ? state_at(a.frame_time, now) : now;
       const explore::CardFix fix = explore::locate_card(ground_camera(m_), world_from_optical(world_from_body(then), context_->camera_mount()),
-                                                        explore::PixelBox{a.u_min, a.v_min, a.u_max, a.v_max}, m_.card_width_m);
+                                                        explore::PixelBox{a.u_min, a.v_min, a.u_max, a.v_max}, m_.card_width_m,
+                                                        m_.card_height_m);
       ops_ += fix.ops;
       // A card partly hidden looks smaller, hence farther: a fix beyond the camera's mapping
       // range or outside the arena is not trusted.

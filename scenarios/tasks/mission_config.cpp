@@ -54,6 +54,7 @@ MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
   m.goal_tolerance_m = t.number("goal_tolerance_m", m.goal_tolerance_m, Range::left_open(0.0, 100.0));
   m.clearance_m = t.number("clearance_m", m.clearance_m, Range::closed(0.0, 10.0));
   m.card_width_m = t.number("card_width_m", m.card_width_m, Range::left_open(0.0, 10.0));
+  m.card_height_m = t.number("card_height_m", m.card_height_m, Range::closed(0.0, 10.0));
   m.camera_range_m = t.number("camera_range_m", m.camera_range_m, Range::left_open(0.0, 1000.0));
   m.min_cluster_cells = static_cast<int>(t.integer("min_cluster_cells", m.min_cluster_cells, 1, 1'000'000));
   m.min_goal_distance_m = t.number("min_goal_distance_m", m.min_goal_distance_m, Range::closed(0.0, 100.0));

@@ -40,6 +40,7 @@ struct MissionConfig {
   double goal_tolerance_m = 0.1;
   double clearance_m = 0.1;        // known obstacles are inflated by this much
   double card_width_m = 0.12;      // the cards' printed width, as the robot knows it
+  double card_height_m = 0.0;      // and height: > 0 takes a card's distance from its box height
   double camera_range_m = 2.0;     // the coverage map's footprint reaches this far
   int frames_to_confirm = 3;
   double min_confidence = 0.6;

@@ -83,6 +83,32 @@ TEST(CardLocator, HalfTheWidthIsTwiceTheDistance) {
   EXPECT_NEAR(a.position_m.x() / a.position_m.z(), b.position_m.x() / b.position_m.z(), 1e-12);
 }
 
+// An upright 0.2 m card 0.6 m ahead, turned 60 degrees about the vertical (in camera axes: about
+// y): its box is half as wide, so its width places it about twice as far; its height (the nearer
+// edge's, the taller one) places it within half its width of the centre's depth, plus a pixel.
+TEST(CardLocator, ACardSeenFromTheSideIsPlacedByItsHeight) {
+  const GroundCamera camera = make_camera(160, 160, 80);  // explore.json's camera
+  const Eigen::Isometry3d pose = camera_pose();
+  const Eigen::Vector3d centre{0.05, 0.0, 0.6};
+  const double side = 0.2, turn = 60.0 * M_PI / 180.0;
+  double u_lo = 1e9, u_hi = -1e9, v_lo = 1e9, v_hi = -1e9;
+  for (const double dx : {-0.5, 0.5})
+    for (const double dy : {-0.5, 0.5}) {
+      const Eigen::Vector3d corner = centre + Eigen::Vector3d(dx * side * std::cos(turn), dy * side, dx * side * std::sin(turn));
+      const double u = camera.fx * corner.x() / corner.z() + camera.cx, v = camera.fy * corner.y() / corner.z() + camera.cy;
+      u_lo = std::min(u_lo, u), u_hi = std::max(u_hi, u), v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
+    }
+  const PixelBox box{static_cast<int>(std::ceil(u_lo)), static_cast<int>(std::ceil(v_lo)), static_cast<int>(std::floor(u_hi)),
+                     static_cast<int>(std::floor(v_hi))};
+  const CardFix by_width = locate_card(camera, pose, box, side);
+  const CardFix by_height = locate_card(camera, pose, box, side, side);
+  EXPECT_GT(by_width.distance_m, 1.6 * centre.norm());
+  const double pixel = centre.z() / (80 * side / centre.z() - 1);  // one pixel of height at this depth
+  EXPECT_LT((by_height.position_m - pose * centre).norm(), 0.5 * side * std::sin(turn) + pixel);
+  EXPECT_EQ(by_height.ops.macs_fp32, by_width.ops.macs_fp32);
+  EXPECT_EQ(by_height.ops.elementwise_ops, by_width.ops.elementwise_ops);
+}
+
 TEST(CardLocator, InvertedBoxIsOnePixelWideNotBehindTheCamera) {
   const GroundCamera camera = make_camera(128, 128, 64);
   const CardFix fix = locate_card(camera, Eigen::Isometry3d::Identity(), {70, 60, 68, 61}, 0.12);

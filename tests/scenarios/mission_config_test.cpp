@@ -27,6 +27,7 @@ TEST(MissionConfig, EveryBadMissionKeyIsRefusedWithItsPathAndWritesNothing) {
       {m + "/finder/frames_to_confirm=0", m + "/finder/frames_to_confirm: expected an integer in [1, 1000]"},
       {m + "/return/margin=-1", m + "/return/margin: expected a number in [0, 100]"},
       {m + "/speed_m_s=0", m + "/speed_m_s: expected a number in (0, 100]"},
+      {m + "/card_height_m=-0.2", m + "/card_height_m: expected a number in [0, 10]"},
       {m + "/estimator/velocity_gain=2", m + "/estimator/velocity_gain: expected a number in [0, 1]"},
       {m + "/bump/radius_m=0", m + "/bump/radius_m: expected a number in (0, 10]"},
       {m + "/homme_m=[0, 0]", m + "/homme_m: unknown key"},
