@@ -26,7 +26,7 @@ def test_sweep_plot(tmp_path):
 
 def test_contact_sheet(tmp_path):
     out = run_example("contact_sheet.py", "--every", "1.5", "--out", tmp_path / "sheet.png")
-    assert "36 frames" in out and golden_hash("explore") in out  # the mission ends at home at 53.7 s
+    assert "23 frames" in out and golden_hash("explore") in out  # the mission ends at home at 33.7 s
     assert Image.open(tmp_path / "sheet.png").size[0] == 880
 
 

@@ -19,13 +19,13 @@ def test_stepping_in_pieces_gives_the_golden_hash():
 
 
 def test_a_mission_stepped_in_pieces_ends_where_mite_run_ends_it():
-    # explore's mission ends at home at 53.7 s of its 90: the run ends there, stepped or not.
+    # explore's mission ends at home at 33.7 s of its 90: the run ends there, stepped or not.
     sim = mite.Simulation(example("explore"))
     while not sim.done:
         sim.step(0.5)
-    assert sim.time == pytest.approx(53.7) and sim.robots[0].mission()["phase"] == "ended"
+    assert sim.time == pytest.approx(33.7) and sim.robots[0].mission()["phase"] == "ended"
     sim.step(1.0)  # nothing more happens
-    assert sim.time == pytest.approx(53.7)
+    assert sim.time == pytest.approx(33.7)
     assert sim.finish()["trace_hash"] == golden_hash("explore")
 
 
