@@ -17,8 +17,8 @@ answers are binned by the angle off the normal. ``--index`` shows another Fashio
 on the card. Used to choose explore.json's targets and cards:
 
     scripts/card_views.py mission out/before              # a sweep folder, or report.json files
-    scripts/card_views.py arc scenarios/examples/explore.json --card trouser --radius 0.6
-    scripts/card_views.py arc scenarios/examples/explore.json --card trouser --radius 0.6 --index 18
+    scripts/card_views.py arc scenarios/examples/explore.json --card dress --radius 0.6
+    scripts/card_views.py arc scenarios/examples/explore.json --card dress --radius 0.6 --index 2
 """
 import argparse
 import glob
@@ -125,7 +125,9 @@ def arc(args):
         scenario = json.load(f)
     base = os.path.dirname(os.path.abspath(args.scenario))
     for task in scenario["robots"][0]["tasks"]:
-        if "weights" in task and not os.path.isabs(task["weights"]):
+        if "weights" in task and args.weights:
+            task["weights"] = os.path.abspath(args.weights)
+        elif "weights" in task and not os.path.isabs(task["weights"]):
             task["weights"] = os.path.normpath(os.path.join(base, task["weights"]))
     scenario = arc_scenario(scenario, args.card, args.radius, args.index, args.step)
     with tempfile.TemporaryDirectory() as tmp:
@@ -167,6 +169,7 @@ def main():
     a.add_argument("--radius", type=float, default=0.6, help="distance from the card, m")
     a.add_argument("--index", type=int, help="show this Fashion-MNIST test image instead")
     a.add_argument("--seed", type=int)
+    a.add_argument("--weights", help="the classifier's weights instead of the scenario's (for a scenario copied elsewhere)")
     a.add_argument("--step", type=int, default=2, help="degrees per 0.5 s")
     a.add_argument("--bin", type=int, default=20, help="degrees per table row")
     a.add_argument("--mite", default=DEFAULT_MITE)
