@@ -14,10 +14,12 @@
 #include "scenarios/cli/seed_option.hpp"
 #include "scenarios/cli/stop_signals.hpp"
 #include "scenarios/config/load.hpp"
+#include "scenarios/report/html_page.hpp"
 #include "scenarios/report/report_html.hpp"
 #include "scenarios/run/output_dir.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/run/stage_profile.hpp"
+#include "scenarios/tasks/mission_report.hpp"
 
 namespace mite::scenarios {
 namespace {
@@ -92,22 +94,29 @@ void refuse_foreign_output_dir(const std::string& dir, const std::string& scenar
                     "; choose another directory or pass --force"});
 }
 
-// The mission's outcome comes first: what the run was for.
+// The mission's outcome comes first: what the run was for. report.json's nulls (no return, no
+// target found, no battery) are worded, never printed as "null".
 void print_mission(const nlohmann::json& mission) {
   if (mission.is_null()) return;
   for (const auto& m : mission["robots"]) {
     const auto& e = m["energy_j"];
-    std::printf("mission    %s: %s found %lld of %lld targets (%lld false) and ended at %s after %.2f s (returned: %s)\n",
+    const auto& turn = m["return"];
+    const std::string returned = turn["at_s"].is_null() ? "never turned home"
+                                                        : "turned home at " + html::number(turn["at_s"].get<double>(), 4) + " s: " +
+                                                              return_reason_text(turn["reason"].get<std::string>());
+    std::printf("mission    %s: %s found %lld of %lld targets (%lld false) in %.2f s and %s (%s)\n",
                 m["success"].get<bool>() ? "SUCCESS" : "FAILURE", m["robot"].get<std::string>().c_str(),
                 static_cast<long long>(m["targets_found"].get<std::int64_t>()), static_cast<long long>(m["targets_total"].get<std::int64_t>()),
-                static_cast<long long>(m["false_finds"].get<std::int64_t>()), m["end"].get<std::string>().c_str(),
-                m["mission_time_s"].get<double>(),
-                m["return"]["reason"].is_null() ? "no" : m["return"]["reason"].get<std::string>().c_str());
+                static_cast<long long>(m["false_finds"].get<std::int64_t>()), m["mission_time_s"].get<double>(),
+                mission_end_text(m["end"].get<std::string>()).c_str(), returned.c_str());
+    const auto& per_target = m["energy_per_found_target_j"];
+    const auto& left = m["battery_left_j"];
     std::printf("           %.2f m travelled, %lld collisions, %.0f %% of the arena seen, localisation error %.3f m at the end; "
-                "%.4g J spent%s\n",
+                "%.4g J spent (%s), %s\n",
                 m["distance_m"].get<double>(), static_cast<long long>(m["collisions"].get<std::int64_t>()),
                 100.0 * m["coverage"].get<double>(), m["final_localisation_error_m"].get<double>(), e["total"].get<double>(),
-                m["battery_left_j"].is_null() ? "" : (", " + std::to_string(m["battery_left_j"].get<double>()) + " J left").c_str());
+                per_target.is_null() ? "no target found" : (html::number(per_target.get<double>(), 4) + " J per target found").c_str(),
+                left.is_null() ? "no battery" : (html::number(left.get<double>(), 4) + " J left").c_str());
   }
 }
 

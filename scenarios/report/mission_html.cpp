@@ -1,14 +1,34 @@
 #include "scenarios/report/mission_html.hpp"
 
+#include <cmath>
+
 #include "scenarios/report/html_page.hpp"
 #include "scenarios/report/report_inputs.hpp"
 #include "scenarios/report/svg_plots.hpp"
+#include "scenarios/tasks/mission_report.hpp"
 
 namespace mite::scenarios {
 namespace {
 
 using nlohmann::json;
+using report_inputs::number_of;
 using report_inputs::text_of;
+
+// A number to 4 significant digits, or `missing` when it is absent or null (report.json's null
+// for "none", which a reader should not see as "null").
+std::string number_text(const json& object, const char* key, const char* missing = "–") {
+  const double v = number_of(object, key);
+  return std::isfinite(v) ? html::number(v, 4) : missing;
+}
+std::string percent_text(const json& object, const char* key) {
+  const double v = number_of(object, key);
+  return std::isfinite(v) ? html::number(100.0 * v, 3) + " %" : "–";
+}
+
+std::string turned_home_text(const json& turn) {
+  if (!std::isfinite(number_of(turn, "at_s"))) return "no";
+  return "at " + number_text(turn, "at_s") + " s: " + return_reason_text(text_of(turn, "reason"));
+}
 
 void add_point(svg::Series& s, const json& xy) {
   if (!xy.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number()) return;
@@ -45,8 +65,11 @@ std::string outline_map(const json& top) {
 // The points: cells the camera truly saw, cards by outcome, home, the battery's turn.
 std::string marks_map(const json& top, const json& mission) {
   svg::XYPlot plot{"Top-down: coverage and cards", "x (m)", "y (m)", {}, {}, false, true, true};
-  svg::Series seen{"seen (true footprint)", {}, {}, {}}, found{"card found", {}, {}, {}}, missed{"card missed", {}, {}, {}},
-      wrong{"false find", {}, {}, {}}, home{"home", {}, {}, {}}, low{"battery rule fired", {}, {}, {}};
+  // The cells pale and small, the marks on them large: a card must stand out of the coverage.
+  svg::Series seen{"seen (true footprint)", {}, {}, {}, 2.5, "#aec7e8"}, found{"card found", {}, {}, {}, 6, "#2ca02c"},
+      missed{"card missed", {}, {}, {}, 6, "#ff7f0e"}, wrong{"false find", {}, {}, {}, 6, "#d62728"},
+      other{"card, not a target", {}, {}, {}, 6, "#7f7f7f"}, home{"home", {}, {}, {}, 6, "#9467bd"},
+      low{"battery rule fired", {}, {}, {}, 6, "#8c564b"};
   const double cell = top["cell_m"].get<double>();
   const double x0 = top["arena_min_m"][0].get<double>(), y0 = top["arena_min_m"][1].get<double>();
   const json& rows = top["coverage_rows"];
@@ -58,12 +81,14 @@ std::string marks_map(const json& top, const json& mission) {
         seen.y.push_back(y0 + (static_cast<double>(r) + 0.5) * cell);
       }
   }
-  for (const auto& card : top["cards"]) add_point(card["found"].get<bool>() ? found : missed, card["position_m"]);
+  for (const auto& card : top["cards"])
+    add_point(card["found"].get<bool>() ? found : card.value("target", true) ? missed : other, card["position_m"]);
   for (const auto& f : mission["finds"])
     if (!f["correct"].get<bool>()) add_point(wrong, json::array({f["position_m"][0], f["position_m"][1]}));
   add_point(home, top["home_m"]);
   add_point(low, top["battery_low_m"]);
-  plot.series = {seen, found, missed, wrong, home, low};
+  for (svg::Series* s : {&seen, &found, &missed, &other, &wrong, &home, &low})
+    if (!s->x.empty()) plot.series.push_back(*s);  // no legend entry for what is not on the map
   return svg::xy_plot(plot);
 }
 
@@ -75,22 +100,29 @@ std::string mission_section(const json& robot) {
   for (const auto& m : robot["mission"]) {
     if (!m.is_object() || !m.contains("top_down")) continue;
     std::vector<std::vector<std::string>> rows = {
-        {"outcome", std::string(m["success"].get<bool>() ? "success" : "failure") + ", ended at " + text_of(m, "end")},
-        {"targets found", text_of(m, "targets_found") + " of " + text_of(m, "targets_total") + " (" + text_of(m, "false_finds") + " false)"},
-        {"mission time (s)", text_of(m, "mission_time_s")},
-        {"distance travelled (m)", text_of(m, "distance_m")},
+        {"outcome", std::string(m["success"].get<bool>() ? "success" : "failure") + ", " + mission_end_text(text_of(m, "end"))},
+        {"targets found", text_of(m, "targets_found") + " of " + text_of(m, "targets_total")},
+        {"false finds (a target class where no such card is)", text_of(m, "false_finds")},
+        {"turned home", turned_home_text(m["return"])},
+        {"mission time (s)", number_text(m, "mission_time_s")},
+        {"distance travelled (m)", number_text(m, "distance_m")},
         {"collisions", text_of(m, "collisions")},
-        {"coverage of the arena (true footprint)", text_of(m, "coverage")},
-        {"final localisation error (m)", text_of(m, "final_localisation_error_m")},
-        {"energy (J)", text_of(m["energy_j"], "total")},
-        {"energy per found target (J)", text_of(m, "energy_per_found_target_j")},
-        {"battery left (J)", text_of(m, "battery_left_j")},
-        {"state source, map", text_of(m, "state_source") + ", " + text_of(m, "map")}};
+        {"coverage of the arena (true camera footprint)", percent_text(m, "coverage")},
+        {"coverage in the robot's own map", percent_text(m, "estimated_coverage")},
+        {"final localisation error (m)", number_text(m, "final_localisation_error_m")},
+        {"energy (J)", number_text(m["energy_j"], "total")},
+        {"energy per found target (J)", number_text(m, "energy_per_found_target_j", "— (no target found)")},
+        {"battery left (J)", number_text(m, "battery_left_j", "— (no battery: an unlimited supply)")},
+        {"steers on", text_of(m, "state_source") == "truth" ? "the true state (oracle baseline)" : "its own state estimate"},
+        {"map of obstacles", text_of(m, "map") == "known" ? "known in advance" : "learnt from bumps"}};
     for (const auto& t : m["targets"])
       rows.push_back({"target " + t["class"].get<std::string>(),
-                      t["found"].get<bool>() ? "found at " + text_of(t, "time_to_find_s") + " s" : "not found"});
+                      t["found"].get<bool>() ? "found at " + number_text(t, "time_to_find_s") + " s" : "not found"});
     for (auto& row : rows) row[1] = html::escape(row[1]);
-    out += "<h3>Mission " + html::escape(text_of(m, "task")) + "</h3>\n" + html::table({"", ""}, rows);
+    // The task's name only when it says more than the kind ("Mission", not "Mission mission").
+    const std::string task = text_of(m, "task");
+    out += "<h3>Mission" + (task == "mission" ? std::string() : " <span class=\"muted\">(task " + html::escape(task) + ")</span>") +
+           "</h3>\n" + html::table({"", ""}, rows);
     out += outline_map(m["top_down"]) + marks_map(m["top_down"], m);
   }
   return out;

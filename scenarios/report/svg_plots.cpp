@@ -138,15 +138,21 @@ std::string axes(const Scale& sx, const Scale& sy, const std::vector<double>& x_
   return out;
 }
 
-std::string legend(const std::vector<std::string>& labels, bool squares) {
+enum class Key { line, square, dot };
+
+// `colours` empty: the palette's, in order.
+std::string legend(const std::vector<std::string>& labels, Key key, const std::vector<std::string>& colours = {}) {
   std::string out;
   for (std::size_t i = 0; i < labels.size() && i < 16; ++i) {
     const double y = kTop + 8 + 16 * static_cast<double>(i);
     const double x = kWidth - kRight + 14;
-    if (squares)
-      out += "<rect x=\"" + f(x) + "\" y=\"" + f(y - 8) + "\" width=\"10\" height=\"10\" fill=\"" + colour(i) + "\"/>\n";
+    const std::string c = i < colours.size() ? colours[i] : colour(i);
+    if (key == Key::square)
+      out += "<rect x=\"" + f(x) + "\" y=\"" + f(y - 8) + "\" width=\"10\" height=\"10\" fill=\"" + c + "\"/>\n";
+    else if (key == Key::dot)
+      out += "<circle cx=\"" + f(x + 6) + "\" cy=\"" + f(y - 3) + "\" r=\"4\" fill=\"" + c + "\"/>\n";
     else
-      out += line(x, y - 3, x + 12, y - 3, colour(i), 2);
+      out += line(x, y - 3, x + 12, y - 3, c, 2);
     std::string label = labels[i];
     if (label.size() > 24) label = label.substr(0, 23) + "…";
     out += text(x + 16, y + 1, label, "start");
@@ -198,11 +204,12 @@ std::string xy_plot(const XYPlot& plot) {
   const Scale sy{ylo, yhi, kHeight - kBottom, kTop};
   std::string out = open_svg(plot.title);
   out += axes(sx, sy, x_ticks, y_ticks, plot.x_categories, plot.x_label, plot.y_label);
-  std::vector<std::string> labels;
+  std::vector<std::string> labels, colours;
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     const auto& s = plot.series[k];
     labels.push_back(s.label);
-    const std::string c = colour(k);
+    const std::string c = s.colour.empty() ? colour(k) : s.colour;
+    colours.push_back(c);
     std::string points;
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
@@ -214,14 +221,14 @@ std::string xy_plot(const XYPlot& plot) {
                line(px - 4, hi, px + 4, hi, c) + "</g>\n";
       }
       if (plot.markers)
-        out += "<circle cx=\"" + f(px) + "\" cy=\"" + f(py) + "\" r=\"3\" fill=\"" + c + "\"><title>" +
+        out += "<circle cx=\"" + f(px) + "\" cy=\"" + f(py) + "\" r=\"" + f(s.marker_radius_px) + "\" fill=\"" + c + "\"><title>" +
                html::escape(s.label + ": (" + f(s.x[i]) + ", " + f(s.y[i]) + ")") + "</title></circle>\n";
     }
     if (plot.lines && !points.empty())
       out += "<polyline fill=\"none\" stroke=\"" + c + "\" stroke-width=\"1.5\" points=\"" + points + "\"><title>" +
              html::escape(s.label) + "</title></polyline>\n";
   }
-  out += legend(labels, false);
+  out += legend(labels, plot.lines ? Key::line : Key::dot, colours);
   return out + "</svg>\n";
 }
 
@@ -254,7 +261,7 @@ std::string stacked_area(const StackedArea& plot) {
              "\" points=\"" + points + "\"><title>" + html::escape(plot.layer_labels[k]) + "</title></polygon>\n";
     base = upper;
   }
-  out += legend(plot.layer_labels, true);
+  out += legend(plot.layer_labels, Key::square);
   return out + "</svg>\n";
 }
 
@@ -296,7 +303,7 @@ std::string grouped_bars(const GroupedBars& plot) {
              "\" height=\"" + f(std::abs(y1 - y0)) + "\" fill=\"" + colour(b) + "\"><title>" +
              html::escape(plot.categories[c] + " " + plot.bar_labels[b] + ": " + f(v)) + "</title></rect>\n";
     }
-  out += legend(plot.bar_labels, true);
+  out += legend(plot.bar_labels, Key::square);
   return out + "</svg>\n";
 }
 

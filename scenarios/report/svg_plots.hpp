@@ -12,6 +12,8 @@ struct Series {
   std::vector<double> x;
   std::vector<double> y;
   std::vector<double> error;  // empty, or one half-height of an error bar per point
+  double marker_radius_px = 3;
+  std::string colour = "";  // empty: the palette's colour of the series' index
 };
 
 struct XYPlot {

@@ -137,4 +137,17 @@ json mission_json(const MissionConfig& m, const MissionLog& log) {
   };
 }
 
+std::string mission_end_text(const std::string& end) {
+  if (end == "home") return "ended at home";
+  if (end == "depleted") return "ran out of battery";
+  if (end == "duration") return "was still out when the run ended";
+  return "ended: " + end;
+}
+
+std::string return_reason_text(const std::string& reason) {
+  if (reason == "battery") return "battery low";
+  if (reason == "explored") return "nothing left to explore";
+  return reason;  // "all targets found" reads as it is
+}
+
 }  // namespace mite::scenarios

@@ -48,4 +48,10 @@ struct MissionLog {
 
 nlohmann::json mission_json(const MissionConfig& mission, const MissionLog& log);
 
+// How the terminal summary and report.html word a mission row's `end` ("ended at home", "ran
+// out of battery", "was still out when the run ended") and `return.reason` ("all targets
+// found", "battery low", "nothing left to explore"); an unknown value is shown as it is.
+std::string mission_end_text(const std::string& end);
+std::string return_reason_text(const std::string& reason);
+
 }  // namespace mite::scenarios
