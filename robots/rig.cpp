@@ -1,5 +1,6 @@
 #include "robots/rig.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,6 +8,15 @@
 #include <ode/ode.h>
 
 namespace mite::robots {
+namespace {
+
+// How far a commanded rig may sink into an obstacle: deep enough for ODE to report the contact
+// (a bump), a thousandth of a 3 cm body; assumption.
+constexpr double kContactSkinM = 3e-5;
+// Bisections of a blocked step: its last 2^-12 (at 0.12 m/s and 1 ms, 30 nm) is lost.
+constexpr int kStopBisections = 12;
+
+}  // namespace
 
 sim::Problems RigParams::validate() const {
   sim::Problems problems;
@@ -48,8 +58,10 @@ void Rig::apply_controls(sim::Time now) {
     return;
   }
   if (commanded()) {
-    dBodySetLinearVel(body, twist_.linear_m_s.x(), twist_.linear_m_s.y(), twist_.linear_m_s.z());
-    dBodySetAngularVel(body, 0.0, 0.0, twist_.yaw_rate_rad_s);
+    const StepShares share = free_shares_of_step();
+    const Eigen::Vector3d v = share.linear * twist_.linear_m_s;
+    dBodySetLinearVel(body, v.x(), v.y(), v.z());
+    dBodySetAngularVel(body, 0.0, 0.0, share.turn * twist_.yaw_rate_rad_s);
     return;
   }
   const PathSample s = path_at(params_.path, now);
@@ -58,6 +70,42 @@ void Rig::apply_controls(sim::Time now) {
   dBodySetQuaternion(body, q);
   dBodySetLinearVel(body, s.velocity_m_s.x(), s.velocity_m_s.y(), s.velocity_m_s.z());
   dBodySetAngularVel(body, s.angular_velocity_rad_s.x(), s.angular_velocity_rad_s.y(), s.angular_velocity_rad_s.z());
+}
+
+// The rig's box where this step's twist would take it, checked against the obstacles: the
+// translation first (at the present heading), then the turn (where the translation ends). Each
+// is taken whole when the box sinks no deeper than kContactSkinM (or than it already is: pushed
+// in, it may get out), else its largest share that does, by bisection. Apart, a turn that would
+// dig a corner into the wall does not hold back a move away from it. Sinking the skin's depth in
+// lets ODE see the touch, so a stop against a wall still counts as a bump.
+Rig::StepShares Rig::free_shares_of_step() const {
+  if (twist_.linear_m_s.isZero() && twist_.yaw_rate_rad_s == 0.0) return {1.0, 1.0};
+  const double dt = sim::to_seconds(world_.params().dt);
+  const sim::BodyState now = state();
+  sim::Shape box;
+  box.kind = sim::ShapeKind::box;
+  box.size = params_.body_size_m;
+  const auto depth_at = [&](double moved, double turned) {
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(turned * twist_.yaw_rate_rad_s * dt, Eigen::Vector3d::UnitZ()));
+    return world_.obstacle_penetration_m(box, {now.pose.position + moved * dt * twist_.linear_m_s, turn * now.pose.orientation});
+  };
+  std::optional<double> allowed;
+  const auto largest_share = [&](const auto& depth_after) {
+    const double whole = depth_after(1.0);
+    if (whole <= kContactSkinM) return 1.0;
+    if (!allowed) allowed = std::max(kContactSkinM, depth_at(0.0, 0.0));
+    if (whole <= *allowed) return 1.0;
+    double free = 0.0, blocked = 1.0;
+    for (int i = 0; i < kStopBisections; ++i) {
+      const double mid = (free + blocked) / 2;
+      (depth_after(mid) <= *allowed ? free : blocked) = mid;
+    }
+    return free;
+  };
+  StepShares shares;
+  shares.linear = twist_.linear_m_s.isZero() ? 1.0 : largest_share([&](double s) { return depth_at(s, 0.0); });
+  shares.turn = twist_.yaw_rate_rad_s == 0.0 ? 1.0 : largest_share([&](double s) { return depth_at(shares.linear, s); });
+  return shares;
 }
 
 void Rig::set_twist(const KinematicTwist& twist) {

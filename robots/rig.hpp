@@ -7,7 +7,11 @@
 //
 // A commanded rig (RigParams::start set, no path) is driven by velocities instead: the caller
 // gives it a KinematicTwist (robots/goal_control.hpp) before each step, and ODE moves it by that
-// twist during the step.
+// twist during the step. Nothing would stop a kinematic body at a wall, so before each step the
+// rig checks where the twist would take its box against the world's obstacles and takes only
+// the share of the step that keeps it out (it touches the wall, which counts as a bump, and
+// stays in front of it; a command away from the wall moves it again). A scripted rig follows
+// its path exactly, through whatever is on it: its path is the experiment.
 #include <optional>
 #include <string>
 
@@ -52,6 +56,11 @@ class Rig {
   sim::BodyState state() const { return world_.body_state(body_); }
 
  private:
+  struct StepShares {
+    double linear = 1.0, turn = 1.0;  // of the twist's velocity and yaw rate, each in [0, 1]
+  };
+  StepShares free_shares_of_step() const;
+
   sim::World& world_;
   RigParams params_;
   sim::BodyIndex body_;

@@ -49,6 +49,14 @@ void set_pose(dBodyID body, const Pose& pose) {
   dBodySetQuaternion(body, dq);
 }
 
+// A geom without a body (an obstacle, a probe).
+void set_geom_pose(dGeomID geom, const Pose& pose) {
+  dGeomSetPosition(geom, pose.position.x(), pose.position.y(), pose.position.z());
+  const Eigen::Quaterniond q = pose.orientation.normalized();
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dGeomSetQuaternion(geom, dq);
+}
+
 }  // namespace
 
 PhysicsDivergence::PhysicsDivergence(const std::string& body, Time at, const std::string& what)
@@ -130,10 +138,7 @@ BodyIndex World::add_body(const BodySpec& spec) {
 
 void World::add_obstacle(const ObstacleSpec& spec) {
   dGeomID geom = make_geom(spec.shape, static_space_);
-  dGeomSetPosition(geom, spec.pose.position.x(), spec.pose.position.y(), spec.pose.position.z());
-  const Eigen::Quaterniond q = spec.pose.orientation.normalized();
-  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
-  dGeomSetQuaternion(geom, dq);
+  set_geom_pose(geom, spec.pose);
   register_geom(geom, spec.surface, std::nullopt, obstacles_++);
   static_geoms_.push_back(geom);
 }
@@ -187,6 +192,20 @@ void World::collide() {
       dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
     }
   }
+}
+
+double World::obstacle_penetration_m(const Shape& shape, const Pose& pose) const {
+  dGeomID probe = make_geom(shape, nullptr);  // in no space: it collides only where asked
+  set_geom_pose(probe, pose);
+  std::vector<dContactGeom> contact(static_cast<std::size_t>(params_.max_contacts_per_pair));
+  double deepest = 0.0;
+  for (dGeomID obstacle : static_geoms_) {
+    if (!static_cast<const GeomInfo*>(dGeomGetData(obstacle))->obstacle) continue;  // the ground
+    const int n = dCollide(probe, obstacle, params_.max_contacts_per_pair, contact.data(), sizeof(dContactGeom));
+    for (int i = 0; i < n; ++i) deepest = std::max(deepest, contact[static_cast<std::size_t>(i)].depth);
+  }
+  dGeomDestroy(probe);
+  return deepest;
 }
 
 void World::step() {

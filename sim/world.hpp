@@ -135,6 +135,12 @@ class World {
   // The obstacle contacts of the last step (empty before the first).
   const std::vector<ObstacleContact>& obstacle_contacts() const { return obstacle_contacts_; }
 
+  // How deep (m) `shape` placed at `pose` would sink into the obstacles: the largest contact
+  // depth ODE gives against any of them, 0 when it touches none (the ground is not an
+  // obstacle). A kinematic body, which ODE carries through walls, checks a step with it before
+  // it takes the step.
+  double obstacle_penetration_m(const Shape& shape, const Pose& pose) const;
+
   // Feeds every body's pose and velocities, in body order, into `hash`.
   void hash_state(StateHash& hash) const;
 
@@ -154,7 +160,7 @@ class World {
     std::optional<BodyIndex> body;         // a body's geom
     std::optional<std::size_t> obstacle;   // an obstacle's geom
   };
-  dxGeom* make_geom(const Shape& shape, dxSpace* space);
+  static dxGeom* make_geom(const Shape& shape, dxSpace* space);
   void register_geom(dxGeom* geom, const Surface& surface, std::optional<BodyIndex> body = std::nullopt,
                      std::optional<std::size_t> obstacle = std::nullopt);
   void collide();

@@ -114,6 +114,17 @@ sim::ObstacleSpec wall_at_x(double x) {
   return wall;
 }
 
+// Commands `robot` and steps `world` for `duration`; its position then.
+Eigen::Vector3d run_for(sim::World& world, RobotModel& robot, const MotionCommand& command, sim::Time duration) {
+  robot.command(command);
+  for (const sim::Time end = world.time() + duration; world.time() < end;) {
+    robot.apply_controls(world.time());
+    world.step();
+    robot.after_step();
+  }
+  return world.body_state(robot.body()).pose.position;
+}
+
 TEST(MissionControl, RigHoldsUntilItsFirstCommandThenReachesTheGoal) {
   const RobotConfig c = rig_config({0.1, 0.2, 0.3});
   const Drive held = drive(c, go_to(1.0, 0.5), sim::kSecond, std::nullopt, {}, 0.0, 2 * sim::kSecond);
@@ -168,8 +179,9 @@ TEST(MissionControl, WalkerOnABiasedFeedbackEndsOffByTheBias) {
 }
 
 TEST(MissionControl, BumpsCountContactsWithAWallNotWithTheGround) {
-  // The rig is kinematic: it passes through, touching the wall once (one contact episode).
+  // The rig stops at the wall and stays pressed against it: one contact episode, one bump.
   EXPECT_EQ(drive(rig_config({0, 0, 0.3}), go_to(1.0, 0.0), 8 * sim::kSecond, std::nullopt, {wall_at_x(0.5)}).bumps, 1);
+  EXPECT_EQ(drive(rig_config({0, 0, 0.3}), go_to(1.0, 0.0), 8 * sim::kSecond).bumps, 0);
   // The quadrotor is stopped by it and keeps pushing: at least one bump, none without the wall.
   const Drive quad = drive(quadrotor_config({0, 0, 0.5}), go_to(1.0, 0.0, 0.3), 6 * sim::kSecond, std::nullopt, {wall_at_x(0.5)});
   EXPECT_GE(quad.bumps, 1);
@@ -180,6 +192,51 @@ TEST(MissionControl, BumpsCountContactsWithAWallNotWithTheGround) {
   const Drive walker = drive(walker_config(), go_to(0.3, 0.0), 4 * sim::kSecond, std::nullopt, {wall_at_x(0.08)});
   EXPECT_GE(walker.bumps, 1);
   EXPECT_LT(walker.end.x(), 0.08);
+}
+
+// A kinematic rig would pass through a wall (ODE stops nothing that is kinematic): it checks
+// each step against the obstacles and stops where its box touches the wall.
+TEST(MissionControl, ACommandedRigStopsInFrontOfAWallAndReportsTheBump) {
+  const RobotConfig c = rig_config({0, 0, 0.3});
+  const double half_length = c.rig.body_size_m.x() / 2;
+  // Ordered 1 m ahead through a wall whose face is at x = 0.5, at 0.2 m/s: 8 s is time enough to be through.
+  const Drive d = drive(c, go_to(1.0, 0.0), 8 * sim::kSecond, std::nullopt, {wall_at_x(0.5)});
+  EXPECT_EQ(d.bumps, 1);
+  // Its front face is on the wall's face, within 0.1 mm, never past it by more than that.
+  EXPECT_NEAR(d.end.x() + half_length, 0.5, 1e-4) << d.end.transpose();
+  EXPECT_LT(std::abs(d.end.y()), 1e-9);
+  // Ordered diagonally into a wall (45 degrees), it stops too: its box's front never crosses the face.
+  const Drive diagonal = drive(c, go_to(1.0, 1.0), 10 * sim::kSecond, std::nullopt, {wall_at_x(0.5)});
+  EXPECT_EQ(diagonal.bumps, 1);
+  EXPECT_LT(diagonal.end.x() + half_length, 0.5 + 1e-4) << diagonal.end.transpose();
+  EXPECT_GT(diagonal.end.x() + half_length, 0.5 - 0.02) << "it got to the wall";
+  // Ordered back out, it leaves the wall.
+  sim::World world(sim::WorldParams{});
+  world.add_obstacle(wall_at_x(0.5));
+  std::unique_ptr<RobotModel> rig = make_robot_model(world, c);
+  EXPECT_NEAR(run_for(world, *rig, go_to(1.0, 0.0), 5 * sim::kSecond).x() + half_length, 0.5, 1e-4);
+  EXPECT_NEAR(run_for(world, *rig, go_to(0.0, 0.0), 5 * sim::kSecond).x(), 0.0, 1e-3) << "a command away from the wall moves it";
+  EXPECT_EQ(rig->bumps(), 1);
+}
+
+// Against a round pillar, off its centre line: the rig stops at it, and when sent back (a turn
+// of more than 90 degrees that would dig a corner into the pillar), it still backs away.
+TEST(MissionControl, ARigStoppedAtAPillarBacksAwayWhenSentBack) {
+  sim::World world(sim::WorldParams{});
+  sim::ObstacleSpec pillar;
+  pillar.name = "pillar";
+  pillar.shape.kind = sim::ShapeKind::cylinder;
+  pillar.shape.radius = 0.08;
+  pillar.shape.length = 0.6;
+  pillar.pose.position = {0.5, 0.03, 0.3};
+  world.add_obstacle(pillar);
+  std::unique_ptr<RobotModel> rig = make_robot_model(world, rig_config({0, 0, 0.06}));
+  const Eigen::Vector3d stopped = run_for(world, *rig, go_to(1.0, 0.0), 8 * sim::kSecond);
+  EXPECT_LT(stopped.x(), 0.5 - 0.08) << "in front of the pillar, not in it";
+  EXPECT_GT(stopped.x(), 0.3);
+  EXPECT_EQ(rig->bumps(), 1);
+  const Eigen::Vector3d back = run_for(world, *rig, go_to(-0.3, -0.2), 10 * sim::kSecond);
+  EXPECT_LT((back.head<2>() - Eigen::Vector2d(-0.3, -0.2)).norm(), 1e-3) << back.transpose();
 }
 
 TEST(MissionControl, ScriptedRobotsIgnoreCommands) {

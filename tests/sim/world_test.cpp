@@ -86,6 +86,30 @@ TEST(World, StaticObstaclesStopBodies) {
   EXPECT_NEAR(w.body_state(i).pose.position.z(), 0.05, 2e-3);
 }
 
+// The probe a kinematic body checks its next step with: how deep a box would sink into a wall,
+// 0 clear of it, and the ground never counts.
+TEST(World, ObstaclePenetrationIsTheDepthIntoTheObstaclesNotTheGround) {
+  World w(WorldParams{});
+  ObstacleSpec wall;
+  wall.name = "wall";
+  wall.shape.kind = ShapeKind::box;
+  wall.shape.size = {0.1, 2, 1};
+  wall.pose.position = {1.05, 0, 0.5};  // its face at x = 1
+  w.add_obstacle(wall);
+  Shape box;
+  box.kind = ShapeKind::box;
+  box.size = {0.2, 0.2, 0.2};
+  Pose at;
+  at.position = {0.85, 0, 0.05};  // 5 cm into the ground, clear of the wall by 5 cm
+  EXPECT_EQ(w.obstacle_penetration_m(box, at), 0.0);
+  at.position.x() = 0.92;  // its front face 2 cm into the wall
+  EXPECT_NEAR(w.obstacle_penetration_m(box, at), 0.02, 1e-9);
+  at.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()));
+  at.position.x() = 0.9;  // turned 45 degrees: its corner reaches 0.9 + 0.1 * sqrt(2)
+  EXPECT_NEAR(w.obstacle_penetration_m(box, at), 0.1 * std::sqrt(2.0) - 0.1, 1e-9);
+  EXPECT_EQ(w.body_count(), 0u) << "the probe is no body";
+}
+
 TEST(World, DivergenceNamesTheBodyAndTime) {
   WorldParams p;
   p.ground = false;
