@@ -104,10 +104,15 @@ void print_mission(const nlohmann::json& mission) {
     const std::string returned = turn["at_s"].is_null() ? "never turned home"
                                                         : "turned home at " + html::number(turn["at_s"].get<double>(), 4) + " s: " +
                                                               return_reason_text(turn["reason"].get<std::string>());
-    std::printf("mission    %s: %s found %lld of %lld targets (%lld false) in %.2f s and %s (%s)\n",
+    // A swarm: what teammates reported, apart from the robot's own finds.
+    const std::string reported = m["cards_received"].empty()
+                                     ? ""
+                                     : ", " + std::to_string(m["targets_reported"].get<std::int64_t>()) + " more reported by teammates (" +
+                                           std::to_string(m["false_reports_received"].get<std::int64_t>()) + " false)";
+    std::printf("mission    %s: %s found %lld of %lld targets (%lld false)%s in %.2f s and %s (%s)\n",
                 m["success"].get<bool>() ? "SUCCESS" : "FAILURE", m["robot"].get<std::string>().c_str(),
                 static_cast<long long>(m["targets_found"].get<std::int64_t>()), static_cast<long long>(m["targets_total"].get<std::int64_t>()),
-                static_cast<long long>(m["false_finds"].get<std::int64_t>()), m["mission_time_s"].get<double>(),
+                static_cast<long long>(m["false_finds"].get<std::int64_t>()), reported.c_str(), m["mission_time_s"].get<double>(),
                 mission_end_text(m["end"].get<std::string>()).c_str(), returned.c_str());
     const auto& per_target = m["energy_per_found_target_j"];
     const auto& left = m["battery_left_j"];

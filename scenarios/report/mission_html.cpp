@@ -30,6 +30,15 @@ std::string turned_home_text(const json& turn) {
   return "at " + number_text(turn, "at_s") + " s: " + return_reason_text(text_of(turn, "reason"));
 }
 
+// Found by the robot itself, else reported by a teammate (true or false), else not found.
+std::string target_text(const json& target) {
+  if (target["found"].get<bool>()) return "found at " + number_text(target, "time_to_find_s") + " s";
+  const json* reported = report_inputs::field(target, "reported");
+  if (!reported || !reported->is_object()) return "not found";
+  return "reported by " + text_of(*reported, "from") + " at " + number_text(*reported, "received_at_s") + " s (" +
+         ((*reported)["correct"].get<bool>() ? "a true find" : "a false find: no such card there") + ")";
+}
+
 void add_point(svg::Series& s, const json& xy) {
   if (!xy.is_array() || xy.size() != 2 || !xy[0].is_number() || !xy[1].is_number()) return;
   s.x.push_back(xy[0].get<double>());
@@ -115,9 +124,10 @@ std::string mission_section(const json& robot) {
         {"battery left (J)", number_text(m, "battery_left_j", "— (no battery: an unlimited supply)")},
         {"steers on", text_of(m, "state_source") == "truth" ? "the true state (oracle baseline)" : "its own state estimate"},
         {"map of obstacles", text_of(m, "map") == "known" ? "known in advance" : "learnt from bumps"}};
-    for (const auto& t : m["targets"])
-      rows.push_back({"target " + t["class"].get<std::string>(),
-                      t["found"].get<bool>() ? "found at " + number_text(t, "time_to_find_s") + " s" : "not found"});
+    if (m.contains("cards_received") && !m["cards_received"].empty())
+      rows.push_back({"cards received from teammates", std::to_string(m["cards_received"].size()) + " (" +
+                                                           text_of(m, "false_reports_received") + " of a target class where no such card is)"});
+    for (const auto& t : m["targets"]) rows.push_back({"target " + t["class"].get<std::string>(), target_text(t)});
     for (auto& row : rows) row[1] = html::escape(row[1]);
     // The task's name only when it says more than the kind ("Mission", not "Mission mission").
     const std::string task = text_of(m, "task");

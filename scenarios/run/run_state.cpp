@@ -81,6 +81,23 @@ std::vector<double> TaskHost::energy_spent_by_category_j() const {
 
 std::optional<sim::Time> TaskHost::depleted_at() const { return robot_.account->depleted_at(); }
 
+namespace {
+
+// The base station's broadcast of `card` reaches `robot`: a robot that takes shared cards pays
+// the reception on its own radio (the broadcast's frame bits at its rx price, radio/rx) and
+// then has the card, unless paying for it emptied its battery.
+void receive_shared_card(RunState& run, RobotRun& robot, const SharedCard& card) {
+  const bool takes = std::any_of(robot.task_slots.begin(), robot.task_slots.end(),
+                                 [](const TaskSlot& slot) { return slot.task->takes_shared_cards(); });
+  if (!takes) return;
+  robot.account->charge(run.scheduler.now(), energy::radio_rx_usage(energy::frame_bits(kSharedCardBits, robot.config->radio)));
+  reschedule_depletion(run, robot);
+  if (robot.account->depleted()) return;
+  for (auto& slot : robot.task_slots) slot.task->on_shared_card(*slot.host, card);
+}
+
+}  // namespace
+
 void TaskHost::share_card(const SharedCard& card) {
   energy::TaskWork message;
   message.input_bits = kSharedCardBits;
@@ -91,8 +108,7 @@ void TaskHost::share_card(const SharedCard& card) {
                       [run, sender, card](energy::Placement, sim::Time, bool delivered) {
                         if (!delivered) return;
                         for (auto& other : run->robots)
-                          if (&other != sender && other.alive)
-                            for (auto& slot : other.task_slots) slot.task->on_shared_card(*slot.host, card);
+                          if (&other != sender && other.alive) receive_shared_card(*run, other, card);
                       });
 }
 

@@ -34,6 +34,11 @@ enum class Phase { search, returning, ended };
 
 // A back-off after a bump lasts at most this long before the robot plans again.
 constexpr sim::Time kBackOffTimeout = 2 * sim::kSecond;
+// A robot on its way that has not moved this far (by its estimate) for this long is stuck
+// against something (a robot pressed against an obstacle makes one bump, not one per period):
+// it backs off as after a bump.
+constexpr double kStuckDistanceM = 0.01;
+constexpr sim::Time kStuckTimeout = 3 * sim::kSecond;
 // The frontier goal is chosen again at least this often (the map keeps changing under it).
 constexpr int kReplanPeriods = 10;
 // Per classifier answer: 4 comparisons (box against the image border) + 2 (the fix's range,
@@ -76,10 +81,13 @@ class MissionTask : public Task {
     if (phase_ != Phase::ended) answers_.push_back(answer);
   }
 
-  // A teammate's find: the robot counts its target as found (and stops searching for it).
+  // A teammate's find, taken on trust (the robot cannot tell a false one without going to look):
+  // it counts the target as found and stops searching for it. The report scores it against the
+  // truth apart from the robot's own finds (docs/MISSION.md, "A swarm").
+  bool takes_shared_cards() const override { return true; }
   void on_shared_card(TaskContext& c, const SharedCard& card) override {
     if (phase_ == Phase::ended) return;
-    log_.received.push_back({card.from, card.class_id, card.found_at, c.now()});
+    log_.received.push_back({card.from, card.class_id, card.found_at, c.now(), card.position_m});
     for (std::size_t i = 0; i < m_.targets.size(); ++i)
       if (m_.targets[i] == card.class_id) target_found_[i] = true;
     c.record("received", {static_cast<double>(card.class_id), card.position_m.x(), card.position_m.y()});
@@ -179,15 +187,23 @@ class MissionTask : public Task {
   // A new contact: mark the map ahead blocked (map "bump") and back off along the heading.
   void handle_bumps(TaskContext& c, const Eigen::Vector2d& here, const estimate::EstimatedState& state) {
     const std::int64_t bumps = c.bumps();
-    if (bumps <= log_.collisions) return;
+    if (!stuck_anchor_ || (here - *stuck_anchor_).norm() > kStuckDistanceM || path_.empty()) {
+      stuck_anchor_ = here;
+      stuck_since_ = c.now();
+    }
+    const bool stuck = c.now() - stuck_since_ >= kStuckTimeout;
+    ops_.comparisons += 2;  // the stuck test: the distance moved, the time since
+    const bool bumped = bumps > log_.collisions;
+    if (!bumped && !stuck) return;
     log_.collisions = bumps;
+    stuck_since_ = c.now();
     const double yaw = ground_yaw(state.world_from_body);
     const Eigen::Vector2d ahead(std::cos(yaw), std::sin(yaw));
     if (m_.map == MapMode::bump) ops_ += explore::mark_blocked(map_, here + ahead * m_.bump_radius_m, m_.bump_radius_m);
     back_off_goal_ = here - ahead * m_.back_off_m;
     back_off_until_ = c.now() + kBackOffTimeout;
     path_.clear();
-    c.record("bump", {here.x(), here.y()});
+    c.record(bumped ? "bump" : "stuck", {here.x(), here.y()});
   }
 
   void decide(TaskContext& c, const Eigen::Vector2d& here) {
@@ -365,6 +381,8 @@ class MissionTask : public Task {
   std::optional<Inspection> inspection_;    // a sighting being looked at
   std::vector<Eigen::Vector2d> inspected_;  // sightings looked at (or out of reach)
   sim::Time back_off_until_ = 0;
+  std::optional<Eigen::Vector2d> stuck_anchor_;  // where the robot was when it last moved (its estimate)
+  sim::Time stuck_since_ = 0;
   int periods_since_plan_ = 0;
   double floor_height_m_ = 0;  // a ground robot's height at the start
   Phase phase_ = Phase::search;

@@ -18,16 +18,19 @@ std::string class_name(const MissionConfig& m, int id) {
                                                                           : std::to_string(id);
 }
 
-// The nearest card of the find's class within kFindMatchRadiusM, if any.
-std::optional<std::size_t> matching_card(const MissionConfig& m, const explore::FoundCard& f) {
+// The nearest card of class `class_id` within kFindMatchRadiusM of `position_m`, if any.
+std::optional<std::size_t> matching_card(const MissionConfig& m, int class_id, const Eigen::Vector3d& position_m) {
   std::optional<std::size_t> best;
   double best_d = kFindMatchRadiusM;
   for (std::size_t i = 0; i < m.cards.size(); ++i) {
-    if (m.cards[i].label != f.class_id) continue;
-    const double d = (m.cards[i].position_m.head<2>() - f.position_m.head<2>()).norm();
+    if (m.cards[i].label != class_id) continue;
+    const double d = (m.cards[i].position_m.head<2>() - position_m.head<2>()).norm();
     if (d <= best_d) best = i, best_d = d;
   }
   return best;
+}
+std::optional<std::size_t> matching_card(const MissionConfig& m, const explore::FoundCard& f) {
+  return matching_card(m, f.class_id, f.position_m);
 }
 
 // Rows of the true coverage grid, bottom (min y) first: '1' seen, '0' not, '#' obstacle.
@@ -69,8 +72,20 @@ json mission_json(const MissionConfig& m, const MissionLog& log) {
                 {"error_m", card ? json((m.cards[*card].position_m.head<2>() - f.position_m.head<2>()).norm()) : json(nullptr)}};
     finds.push_back(row);
   }
+  // A teammate's card, scored like a find of one's own: the receiver trusted it either way.
+  json received = json::array();
+  std::int64_t false_reports = 0;
+  for (const auto& r : log.received) {
+    const auto card = matching_card(m, r.class_id, r.position_m);
+    const bool target = std::find(m.targets.begin(), m.targets.end(), r.class_id) != m.targets.end();
+    false_reports += target && !card;
+    received.push_back({{"from", r.from}, {"class", class_name(m, r.class_id)}, {"target", target},
+                        {"found_at_s", sim::to_seconds(r.found_at)}, {"received_at_s", sim::to_seconds(r.received_at)},
+                        {"position_m", json::array({r.position_m.x(), r.position_m.y(), r.position_m.z()})},
+                        {"correct", card.has_value()}, {"card", card ? json(m.cards[*card].name) : json(nullptr)}});
+  }
   json targets = json::array();
-  std::int64_t found_targets = 0;
+  std::int64_t found_targets = 0, reported_targets = 0;
   for (const int id : m.targets) {
     json first = nullptr;
     for (const auto& f : log.found)
@@ -78,8 +93,17 @@ json mission_json(const MissionConfig& m, const MissionLog& log) {
         first = sim::to_seconds(f.time);
         break;
       }
+    // A teammate's report of the class: the first true one, else the first (which stopped the search).
+    json reported = nullptr;
+    for (std::size_t i = 0; i < log.received.size(); ++i) {
+      if (log.received[i].class_id != id || (!reported.is_null() && !received[i]["correct"].get<bool>())) continue;
+      reported = {{"from", log.received[i].from}, {"received_at_s", sim::to_seconds(log.received[i].received_at)},
+                  {"correct", received[i]["correct"]}};
+      if (reported["correct"].get<bool>()) break;
+    }
     found_targets += !first.is_null();
-    targets.push_back({{"class", class_name(m, id)}, {"found", !first.is_null()}, {"time_to_find_s", first}});
+    reported_targets += first.is_null() && !reported.is_null() && reported["correct"].get<bool>();
+    targets.push_back({{"class", class_name(m, id)}, {"found", !first.is_null()}, {"time_to_find_s", first}, {"reported", reported}});
   }
   json cards = json::array();
   for (std::size_t i = 0; i < m.cards.size(); ++i) {
@@ -93,11 +117,8 @@ json mission_json(const MissionConfig& m, const MissionLog& log) {
     energy[std::string(energy::category_name(energy::kAllCategories[i]))] = log.energy_by_category_j[i];
     total += log.energy_by_category_j[i];
   }
-  const bool all_found = found_targets == static_cast<std::int64_t>(m.targets.size());
-  json received = json::array();
-  for (const auto& r : log.received)
-    received.push_back({{"from", r.from}, {"class", class_name(m, r.class_id)}, {"found_at_s", sim::to_seconds(r.found_at)},
-                        {"received_at_s", sim::to_seconds(r.received_at)}});
+  // Every target truly found, by the robot or by a teammate whose find it received.
+  const bool all_found = found_targets + reported_targets == static_cast<std::int64_t>(m.targets.size());
   json obstacles = json::array();
   for (const auto& o : m.obstacles)
     obstacles.push_back({{"name", o.name}, {"kind", o.shape.kind == sim::ShapeKind::box ? "box" : "round"},
@@ -114,6 +135,8 @@ json mission_json(const MissionConfig& m, const MissionLog& log) {
       {"targets_found", found_targets},
       {"targets_total", m.targets.size()},
       {"false_finds", false_finds},
+      {"targets_reported", reported_targets},
+      {"false_reports_received", false_reports},
       {"finds", finds},
       {"cards_received", received},
       {"return", {{"reason", log.return_reason.empty() ? json(nullptr) : json(log.return_reason)},

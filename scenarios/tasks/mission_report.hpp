@@ -31,8 +31,9 @@ struct MissionLog {
     std::string from;
     int class_id = -1;
     sim::Time found_at = 0, received_at = 0;
+    Eigen::Vector3d position_m{0, 0, 0};  // where the sender put it
   };
-  std::vector<Received> received;  // cards the other robots shared (a swarm)
+  std::vector<Received> received;  // cards the other robots shared (a swarm), in arrival order
   double distance_m = 0;            // true, travelled
   double estimated_distance_m = 0;  // as the robot measured it (its energy per metre)
   std::int64_t collisions = 0;

@@ -97,8 +97,9 @@ class TaskContext {
   // Sends `card` to every other robot through the base station: up on this robot's radio, the
   // base station's broadcast down (kSharedCardBits each way, charged to this robot as an
   // offloaded invocation of component radio/share; on a shared channel both wait for their
-  // slots). The other robots' tasks receive it (Task::on_shared_card) when it is delivered, and
-  // not if it is lost.
+  // slots). Every other robot whose tasks take shared cards (Task::takes_shared_cards) receives
+  // it (Task::on_shared_card) when it is delivered, and not if it is lost; each pays its own
+  // reception then (radio/rx: the broadcast's frame bits at its own rx price).
   virtual void share_card(const SharedCard& card) = 0;
   // This task is done (a mission ended): the run ends when every task of a kind that
   // `ends_run` said so.
@@ -132,7 +133,10 @@ class Task {
   // Another task of the robot delivered a result (TaskContext::deliver_pose, deliver_answer).
   virtual void on_pose(TaskContext&, sim::Time /*measured_at*/, const Eigen::Isometry3d& /*world_from_body*/) {}
   virtual void on_answer(TaskContext&, const ClassAnswer&) {}
-  // Another robot's card arrived (TaskContext::share_card).
+  // Another robot's card arrived (TaskContext::share_card). A robot's radio takes the base
+  // station's broadcasts of cards (and pays for their reception) only when one of its tasks
+  // takes them.
+  virtual bool takes_shared_cards() const { return false; }
   virtual void on_shared_card(TaskContext&, const SharedCard&) {}
   // Its row in report.json's robots[].SECTION (TaskKind::report_section); null for none.
   virtual nlohmann::json report(TaskOutputs&) const { return nullptr; }

@@ -9,7 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "autonomy/explore/grid_map.hpp"
 #include "scenarios/report/mission_html.hpp"
+#include "scenarios/tasks/mission_geometry.hpp"
+#include "scenarios/tasks/mission_report.hpp"
 #include "tests/support/process.hpp"
 
 using mite::testing::read_text_file;
@@ -83,4 +86,60 @@ TEST(MissionReport, TheHeadingNamesATaskOnlyWhenItsNameSaysMoreThanItsKind) {
   const std::string section = mite::scenarios::mission_section(robot);
   EXPECT_NE(section.find("<td>0.25</td>"), std::string::npos);
   EXPECT_EQ(section.find("no target found"), std::string::npos);
+}
+
+namespace {
+
+// A boot (class 9) at (1, 0) and a trouser card (class 1) at (0, 1), both targets.
+mite::scenarios::MissionConfig two_targets() {
+  mite::scenarios::MissionConfig m;
+  m.class_names = {"T-shirt/top", "Trouser", "Pullover", "Dress", "Coat", "Sandal", "Shirt", "Sneaker", "Bag", "Ankle boot"};
+  m.targets = {9, 1};
+  m.arena_min_m = {-1, -1};
+  m.arena_max_m = {2, 2};
+  m.cards = {{"boot", {1, 0, 0.1}, 9}, {"trouser", {0, 1, 0.1}, 1}};
+  return m;
+}
+
+mite::scenarios::MissionLog home_with(const mite::scenarios::MissionConfig& m, std::vector<mite::scenarios::MissionLog::Received> received) {
+  mite::scenarios::MissionLog log;
+  log.task = "mission";
+  log.end_reason = "home";
+  log.ended_at = 30 * mite::sim::kSecond;
+  log.true_coverage = mite::explore::make_grid(mite::scenarios::grid_spec(m));
+  log.received = std::move(received);
+  return log;
+}
+
+}  // namespace
+
+// A teammate's false find stopped the search for its class: the robot came home believing every
+// target found, and the report says it was not (only true finds count, its own or received).
+TEST(MissionReport, AReceivedFalseFindIsScoredFalseAndTheMissionFails) {
+  const auto m = two_targets();
+  const auto s = mite::sim::kSecond;
+  const json trusted_a_false_one = mite::scenarios::mission_json(
+      m, home_with(m, {{"scout_0", 9, 10 * s, 11 * s, {1.1, 0.1, 0}}, {"scout_0", 1, 12 * s, 13 * s, {1.5, -0.8, 0}}}));
+  EXPECT_EQ(trusted_a_false_one["targets_found"], 0) << "its own finds only";
+  EXPECT_EQ(trusted_a_false_one["targets_reported"], 1);
+  EXPECT_EQ(trusted_a_false_one["false_reports_received"], 1);
+  EXPECT_FALSE(trusted_a_false_one["success"]);
+  EXPECT_EQ(trusted_a_false_one["cards_received"][0]["card"], "boot");
+  EXPECT_TRUE(trusted_a_false_one["cards_received"][0]["correct"]);
+  EXPECT_FALSE(trusted_a_false_one["cards_received"][1]["correct"]);
+  EXPECT_EQ(trusted_a_false_one["targets"][0]["reported"]["from"], "scout_0");
+  EXPECT_FALSE(trusted_a_false_one["targets"][1]["reported"]["correct"]);
+  json robot = {{"mission", json::array({trusted_a_false_one})}};
+  const std::string section = mite::scenarios::mission_section(robot);
+  EXPECT_NE(section.find("reported by scout_0 at 11 s (a true find)"), std::string::npos);
+  EXPECT_NE(section.find("reported by scout_0 at 13 s (a false find: no such card there)"), std::string::npos);
+
+  // A later true report of the trouser: every target truly found by the team, and home.
+  const json both_true = mite::scenarios::mission_json(
+      m, home_with(m, {{"scout_0", 9, 10 * s, 11 * s, {1.1, 0.1, 0}}, {"scout_0", 1, 12 * s, 13 * s, {1.5, -0.8, 0}},
+                       {"scout_0", 1, 20 * s, 21 * s, {0.1, 0.9, 0}}}));
+  EXPECT_TRUE(both_true["success"]);
+  EXPECT_EQ(both_true["targets_reported"], 2);
+  EXPECT_TRUE(both_true["targets"][1]["reported"]["correct"]);
+  EXPECT_EQ(both_true["targets"][1]["reported"]["received_at_s"], 21.0);
 }
