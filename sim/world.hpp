@@ -139,6 +139,11 @@ class World {
   // (the ground plane or an obstacle) within `max_length_m`; none if the ray meets nothing. Bodies
   // are not seen. A range sensor's ray (robots/altimeter.hpp); it does not change the world.
   std::optional<double> ray_distance(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_length_m) const;
+  // How deep (m) `shape` placed at `pose` would sink into the obstacles: the largest contact
+  // depth ODE gives against any of them, 0 when it touches none (the ground is not an
+  // obstacle). A kinematic body, which ODE carries through walls, checks a step with it before
+  // it takes the step.
+  double obstacle_penetration_m(const Shape& shape, const Pose& pose) const;
 
   // Feeds every body's pose and velocities, in body order, into `hash`.
   void hash_state(StateHash& hash) const;
@@ -159,7 +164,7 @@ class World {
     std::optional<BodyIndex> body;         // a body's geom
     std::optional<std::size_t> obstacle;   // an obstacle's geom
   };
-  dxGeom* make_geom(const Shape& shape, dxSpace* space);
+  static dxGeom* make_geom(const Shape& shape, dxSpace* space);
   void register_geom(dxGeom* geom, const Surface& surface, std::optional<BodyIndex> body = std::nullopt,
                      std::optional<std::size_t> obstacle = std::nullopt);
   void collide();

@@ -31,8 +31,9 @@ struct MissionLog {
     std::string from;
     int class_id = -1;
     sim::Time found_at = 0, received_at = 0;
+    Eigen::Vector3d position_m{0, 0, 0};  // where the sender put it
   };
-  std::vector<Received> received;  // cards the other robots shared (a swarm)
+  std::vector<Received> received;  // cards the other robots shared (a swarm), in arrival order
   double distance_m = 0;            // true, travelled
   double estimated_distance_m = 0;  // as the robot measured it (its energy per metre)
   std::int64_t collisions = 0;
@@ -47,5 +48,11 @@ struct MissionLog {
 };
 
 nlohmann::json mission_json(const MissionConfig& mission, const MissionLog& log);
+
+// How the terminal summary and report.html word a mission row's `end` ("ended at home", "ran
+// out of battery", "was still out when the run ended") and `return.reason` ("all targets
+// found", "battery low", "nothing left to explore"); an unknown value is shown as it is.
+std::string mission_end_text(const std::string& end);
+std::string return_reason_text(const std::string& reason);
 
 }  // namespace mite::scenarios
