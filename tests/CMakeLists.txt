@@ -8,6 +8,10 @@ function(mite_add_test name)
   target_compile_definitions(${name} PRIVATE
     MITE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MITE_BINARY="$<TARGET_FILE:mite>")
+  # The tests' own code at -O1: it drives the product's libraries and binary, which keep the
+  # release -O3 (results do not depend on it: no FP contraction, no fast-math), and -O1 compiles
+  # in about 70 % of the time of -O3 (tests/hardening/soak_test.cpp: 6.5 s against 9.2 s).
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
 endfunction()
 
