@@ -78,7 +78,22 @@ void StateEstimator::trim() {
 }
 
 sim::OpCounts StateEstimator::correct(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) {
-  sim::OpCounts ops;
+  return apply_fix(measured_at, world_from_body.translation(), Eigen::Quaterniond(world_from_body.rotation()).normalized(), {});
+}
+
+sim::OpCounts StateEstimator::correct_displacement(sim::Time from, sim::Time to, const Eigen::Isometry3d& body_from_body) {
+  StateAt start = state_at(from);
+  if (!start.state) {
+    ++drops_.too_old;
+    return start.ops;
+  }
+  start.ops.macs_fp32 += kDisplacementMacs;
+  const Eigen::Vector3d position = start.state->position_m + start.state->world_from_body * body_from_body.translation();
+  return apply_fix(to, position, std::nullopt, start.ops);
+}
+
+sim::OpCounts StateEstimator::apply_fix(sim::Time measured_at, const Eigen::Vector3d& position,
+                                        const std::optional<Eigen::Quaterniond>& attitude, sim::OpCounts ops) {
   const std::size_t first_after = first_sample_after(measured_at, ops);
   if (measured_at < anchor_.time) {
     ++drops_.too_old;
@@ -94,17 +109,17 @@ sim::OpCounts StateEstimator::correct(sim::Time measured_at, const Eigen::Isomet
   // The reset: the measured pose, and a velocity nudged by the innovation spread over the time
   // since the previous correction (a velocity error e makes a position error e x that time).
   navigate::InertialState fixed = prior;
-  const Eigen::Vector3d innovation = world_from_body.translation() - prior.position_m;
+  const Eigen::Vector3d innovation = position - prior.position_m;
   const double since_s = sim::to_seconds(measured_at - previous_fix_time_);
   if (since_s > 0.0) fixed.velocity_m_s += (params_.velocity_gain / since_s) * innovation;
   if (height_readings_ > 0) {
     // The altimeter owns the height: the pose sets the horizontal position only.
     fixed.velocity_m_s.z() = prior.velocity_m_s.z();
-    fixed.position_m.head<2>() = world_from_body.translation().head<2>();
+    fixed.position_m.head<2>() = position.head<2>();
   } else {
-    fixed.position_m = world_from_body.translation();
+    fixed.position_m = position;
   }
-  fixed.world_from_body = Eigen::Quaterniond(world_from_body.rotation()).normalized();
+  if (attitude) fixed.world_from_body = *attitude;
   ops.macs_fp32 += kCorrectionMacs;
   ops.elementwise_ops += kCorrectionElementwiseOps;
   last_fix_ = fixed;

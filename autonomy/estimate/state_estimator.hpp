@@ -17,8 +17,24 @@
 //     (counted as made), plus one propagated interval per IMU interval re-integrated: the part
 //     of the sample that straddles measured_at (split in two), then every later sample.
 //   A measurement the estimator drops (too old, stale) costs only its search comparisons.
+//   - a displacement: the estimate at its first time as state_at counts it, kDisplacementMacs
+//     MACs (the translation rotated by the attitude: a quaternion rotation, 15 multiply-adds, and
+//     the 3-term sum), then the correction at its second time.
 //   - a height reading: kHeightMacs MACs and kHeightElementwiseOps element-wise ops (innovation:
 //     1 subtraction; gain / interval: 1 division), again whenever a correction replays it.
+//
+// Two kinds of pose measurement. An absolute pose (correct) resets the position and the attitude
+// to the measured ones. A displacement (correct_displacement: the body's motion between two
+// measurement times, in the body frame at the first, as the difference of two consecutive VO
+// poses) is anchored to the estimate: the measured position is the estimate at the first time
+// plus the motion's translation rotated by the estimated attitude then, and the attitude stays the
+// gyroscope's integration. Why displacements: a monocular VO chains its frame-to-frame rotations,
+// so its absolute attitude drifts (on the quadrotor mission it was 20 degrees off after a fast yaw
+// turn, where a MEMS gyroscope's bias walk moves the integrated attitude about 0.2 degrees in a
+// minute), and its absolute position is the sum of its displacements rotated by that attitude. The
+// propagation rotates the accelerometer's specific force (about g along the body's z) into the
+// world with the estimated attitude, so an attitude off by e makes a horizontal acceleration error
+// of g sin e and a vertical one of g (1 - cos e): with VO's attitude the quadrotor flew away.
 //
 // Height readings (an altimeter's, correct_height) are absolute: they pull the estimate's height
 // and vertical velocity towards the reading (an alpha-beta filter: z += height_gain x r,
@@ -55,6 +71,7 @@ namespace mite::estimate {
 inline constexpr std::int64_t kCorrectionMacs = 3;
 inline constexpr std::int64_t kCorrectionElementwiseOps = 4;
 inline constexpr std::int64_t kHeightMacs = 2;
+inline constexpr std::int64_t kDisplacementMacs = 18;
 inline constexpr std::int64_t kHeightElementwiseOps = 2;
 
 struct EstimatorParams {
@@ -93,6 +110,11 @@ class StateEstimator {
   // at measured_at becomes the measurement (velocity corrected by velocity_gain from the
   // position innovation), and the samples after measured_at are replayed to the newest one.
   sim::OpCounts correct(sim::Time measured_at, const Eigen::Isometry3d& world_from_body);
+  // The body's motion from `from` to `to` (body_from_body: the pose at `to` in the body frame at
+  // `from`), measured and arriving now: corrected as a pose at `to` whose position is the estimate
+  // at `from` plus the motion's translation in the estimated attitude at `from`, and whose attitude
+  // is the propagated one. Dropped (too_old) when `from` lies before the buffer.
+  sim::OpCounts correct_displacement(sim::Time from, sim::Time to, const Eigen::Isometry3d& body_from_body);
   // A height of the body above the floor (world z) read at `measured_at`, at or after the newest
   // IMU sample: taken into the newest state, and kept with the newest sample for replay.
   sim::OpCounts correct_height(sim::Time measured_at, double height_m);
@@ -120,6 +142,9 @@ class StateEstimator {
     navigate::InertialState after;  // the estimate once this sample (and its height reading) was taken in
     std::vector<HeightReading> heights;  // readings taken after this sample, before the next
   };
+  // The reset at measured_at to `position` and, when given, `attitude`; then the replay.
+  sim::OpCounts apply_fix(sim::Time measured_at, const Eigen::Vector3d& position, const std::optional<Eigen::Quaterniond>& attitude,
+                          sim::OpCounts ops);
   void apply_height(navigate::InertialState& state, const HeightReading& reading, sim::OpCounts& ops) const;
   // The index of the first buffered sample taken after t (binary search, comparisons counted),
   // and the state at t from the one before it.

@@ -48,8 +48,8 @@ void TaskHost::record(std::string_view kind, std::initializer_list<double> value
   run_.trace.record(run_.scheduler.now(), source_, kind, values);
 }
 
-void TaskHost::deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) {
-  for (auto& slot : robot_.task_slots) slot.task->on_pose(*slot.host, measured_at, world_from_body);
+void TaskHost::deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body, bool updated) {
+  for (auto& slot : robot_.task_slots) slot.task->on_pose(*slot.host, measured_at, world_from_body, updated);
 }
 
 void TaskHost::deliver_answer(const ClassAnswer& answer) {

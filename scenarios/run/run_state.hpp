@@ -47,7 +47,7 @@ class TaskHost final : public TaskContext {
   const render::LabelImage& labels() const override;
   energy::Placement invoke(const energy::TaskWork& work, PlacementTask::ResultCallback on_result) override;
   void record(std::string_view kind, std::initializer_list<double> values) override;
-  void deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) override;
+  void deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body, bool updated) override;
   void deliver_answer(const ClassAnswer& answer) override;
   void set_feedback(const estimate::EstimatedState& state) override;
   estimate::StateAt estimate_at(sim::Time t) const override;

@@ -46,6 +46,9 @@ constexpr int kInspectionDwellPeriods = 15;
 // doubling and the subtraction from 1 (2 element-wise ops).
 constexpr std::int64_t kRangeToHeightMacs = 3;
 constexpr std::int64_t kRangeToHeightElementwiseOps = 2;
+// Two VO poses' difference (inverse of a rigid transform times another): the transposed rotation
+// applied to the translation difference (9) and the rotation product (27).
+constexpr std::int64_t kPoseDifferenceMacs = 36;
 
 class MissionTask : public Task {
  public:
@@ -82,9 +85,20 @@ class MissionTask : public Task {
     c.set_feedback(feedback(c));
   }
 
-  void on_pose(TaskContext& c, sim::Time measured_at, const Eigen::Isometry3d& world_from_body) override {
+  void on_pose(TaskContext& c, sim::Time measured_at, const Eigen::Isometry3d& world_from_body, bool updated) override {
     if (phase_ == Phase::ended || !estimator_) return;
-    ops_ += estimator_->correct(measured_at, m_.ground_robot ? on_floor(world_from_body, floor_height_m_) : world_from_body);
+    const Eigen::Isometry3d pose = m_.ground_robot ? on_floor(world_from_body, floor_height_m_) : world_from_body;
+    if (m_.pose_correction == PoseCorrection::absolute) {
+      ops_ += estimator_->correct(measured_at, pose);
+    } else if (previous_pose_ && updated) {
+      // VO's motion since its previous delivered pose (frame-independent: VO's own world frame
+      // cancels). A pose VO did not update says nothing of the motion up to its frame (it is the
+      // previous pose again, and VO's chain carries on from it): no correction, but the next
+      // displacement starts there, from the estimate then.
+      ops_ += estimator_->correct_displacement(previous_pose_->first, measured_at, previous_pose_->second.inverse() * pose);
+      ops_.macs_fp32 += kPoseDifferenceMacs;
+    }
+    previous_pose_ = {measured_at, pose};
     c.set_feedback(feedback(c));
   }
 
@@ -377,6 +391,7 @@ class MissionTask : public Task {
   explore::FinderState finder_;
   std::vector<bool> target_found_;
   std::optional<estimate::StateEstimator> estimator_;
+  std::optional<std::pair<sim::Time, Eigen::Isometry3d>> previous_pose_;  // the last delivered VO pose (poses "displacement")
   std::deque<estimate::EstimatedState> history_;  // the estimate after each IMU sample, buffer_s long
   std::vector<ClassAnswer> answers_;              // delivered since the last period
   std::vector<Eigen::Vector2d> path_;             // the waypoints still ahead

@@ -84,6 +84,8 @@ MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
   m.velocity_gain = estimator.number("velocity_gain", m.velocity_gain, Range::closed(0.0, 1.0));
   m.height_gain = estimator.number("height_gain", m.height_gain, Range::closed(0.0, 1.0));
   m.height_velocity_gain = estimator.number("height_velocity_gain", m.height_velocity_gain, Range::closed(0.0, 1.0));
+  m.pose_correction = estimator.choice("poses", "absolute", {"absolute", "displacement"}) == "displacement" ? PoseCorrection::displacement
+                                                                                                           : PoseCorrection::absolute;
   estimator.finish();
 
   if (context.camera) {

@@ -15,6 +15,10 @@ namespace mite::scenarios {
 // What the robot's controllers act on: its own estimate (IMU propagation corrected by each
 // visual-odometry pose when it arrives), or the true state (an oracle baseline).
 enum class StateSource { estimate, truth };
+// How the estimator takes a visual-odometry pose: as an absolute pose (position and attitude
+// reset to VO's), or as the displacement since the previous delivered pose, anchored to the
+// estimate and rotated by the gyroscope's attitude (autonomy/estimate/state_estimator.hpp says why).
+enum class PoseCorrection { absolute, displacement };
 // What the robot knows of the obstacles: a prior map of the walls and obstacles, or nothing
 // but the contacts it bumps into.
 enum class MapMode { known, bump };
@@ -59,6 +63,7 @@ struct MissionConfig {
   double velocity_gain = 0.5;
   double height_gain = 0.2;            // altimeter readings (estimator/height_gain, height_velocity_gain)
   double height_velocity_gain = 0.02;
+  PoseCorrection pose_correction = PoseCorrection::absolute;  // estimator/poses
   // From the rest of the scenario: the robot's camera (coverage footprint, card bearing), the
   // obstacles (map "known"), the cards (scoring only).
   int camera_width = 0, camera_height = 0;

@@ -84,8 +84,9 @@ class TaskContext {
 
   // The closed loop (docs/MISSION.md). A result that arrived, handed to the robot's other tasks
   // (Task::on_pose, Task::on_answer): a pose of the body measured at `measured_at` (world from
-  // body), a classifier's answer.
-  virtual void deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body) = 0;
+  // body; `updated` false when VO could not recover the frame's motion and repeats its previous
+  // pose), a classifier's answer.
+  virtual void deliver_pose(sim::Time measured_at, const Eigen::Isometry3d& world_from_body, bool updated) = 0;
   virtual void deliver_answer(const ClassAnswer& answer) = 0;
   // The state the robot's controllers act on from now on, and where they steer it to.
   virtual void set_feedback(const estimate::EstimatedState& state) = 0;
@@ -138,7 +139,7 @@ class Task {
   // Every reading the robot's altimeter takes (after the IMU's sample of the same step).
   virtual void on_altimeter(TaskContext&, const robots::AltimeterReading&) {}
   // Another task of the robot delivered a result (TaskContext::deliver_pose, deliver_answer).
-  virtual void on_pose(TaskContext&, sim::Time /*measured_at*/, const Eigen::Isometry3d& /*world_from_body*/) {}
+  virtual void on_pose(TaskContext&, sim::Time /*measured_at*/, const Eigen::Isometry3d& /*world_from_body*/, bool /*updated*/) {}
   virtual void on_answer(TaskContext&, const ClassAnswer&) {}
   // The robot's state estimate at `t`, if this task keeps one (TaskContext::estimate_at).
   virtual estimate::StateAt estimate_at(sim::Time) const { return {}; }

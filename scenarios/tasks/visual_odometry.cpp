@@ -81,8 +81,9 @@ class VisualOdometryTask : public Task {
     work.input_bits = static_cast<std::int64_t>(frame.pixels.size()) * 8;  // the frame goes up
     work.output_bits = 12 * 32;                                            // a 3x4 float pose comes back
     const navigate::Pose pose = step.pose;
+    const bool updated = step.pose_updated;
     TaskContext* on = &context;
-    context.invoke(work, [this, on, pose, index](energy::Placement where, sim::Time latency, bool delivered) {
+    context.invoke(work, [this, on, pose, updated, index](energy::Placement where, sim::Time latency, bool delivered) {
       const Eigen::Vector3d p = pose.translation();
       on->record(delivered ? "pose" : "lost",
                  {where == energy::Placement::offload ? 1.0 : 0.0, sim::to_seconds(latency), p.x(), p.y(), p.z()});
@@ -91,7 +92,7 @@ class VisualOdometryTask : public Task {
         return;
       }
       set_delivered_pose(index, pose);
-      on->deliver_pose(times_[index], world_from_body(pose, on->camera_mount()));
+      on->deliver_pose(times_[index], world_from_body(pose, on->camera_mount()), updated);
     });
   }
 

@@ -1,6 +1,7 @@
 #include "autonomy/estimate/state_estimator.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -306,6 +307,72 @@ TEST(StateEstimator, StateAtATimeReplaysTheCorrectionsSince) {
   const StateAt between = estimator.state_at(995 * sim::kMillisecond);  // inside (0.99, 1.00]
   EXPECT_EQ(between.ops.macs_fp32, 52);
   EXPECT_FALSE(StateEstimator(EstimatedState{sim::kSecond}, EstimatorParams{}).state_at(0).state.has_value());
+}
+
+// A hovering body (the accelerometer reads exactly g up, no rotation) and a VO whose attitude has
+// drifted 10 degrees in roll while its positions stay right (a monocular VO chains its rotations:
+// on the quadrotor mission its attitude was 20 degrees off after a fast yaw turn). Taken as
+// absolute poses, the tilted attitude rotates the specific force: once the poses stop, the
+// estimate accelerates g sin 10 deg = 1.7 m/s^2 sideways and g (1 - cos 10 deg) = 0.15 m/s^2
+// down, and the quadrotor's position loop flew the robot on it. Taken as displacements, the
+// attitude stays the gyroscope's and the estimate stays still.
+TEST(StateEstimator, ATiltedVoAttitudeBiasesTheVelocityOnlyAsAnAbsolutePose) {
+  const navigate::InertialSample hover{0, Eigen::Vector3d(0.0, 0.0, 9.81), Eigen::Vector3d::Zero()};
+  Eigen::Isometry3d tilted = Eigen::Isometry3d::Identity();
+  tilted.linear() = Eigen::AngleAxisd(10.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  tilted.translation() = Eigen::Vector3d(0.0, 0.0, 0.4);
+  StateEstimator absolute(at_height(0.4), EstimatorParams{}), displaced(at_height(0.4), EstimatorParams{});
+  std::optional<sim::Time> previous;
+  for (sim::Time t = kImuPeriod; t <= 2 * sim::kSecond; t += kImuPeriod) {
+    navigate::InertialSample sample = hover;
+    sample.time = t;
+    absolute.add_imu(sample, kGravity);
+    displaced.add_imu(sample, kGravity);
+    if (t > sim::kSecond || t % (100 * sim::kMillisecond) != 0) continue;  // VO at 10 Hz for 1 s
+    absolute.correct(t, tilted);
+    if (previous) displaced.correct_displacement(*previous, t, tilted.inverse() * tilted);
+    previous = t;
+  }
+  EXPECT_GT(absolute.current().velocity_m_s.head<2>().norm(), 1.0);
+  EXPECT_LT(absolute.current().velocity_m_s.z(), -0.1);
+  EXPECT_EQ(displaced.corrections(), 9);
+  EXPECT_LT(displaced.current().velocity_m_s.norm(), 1e-12);
+  EXPECT_NEAR(displaced.current().position_m.z(), 0.4, 1e-12);
+  EXPECT_LT(displaced.current().world_from_body.angularDistance(Eigen::Quaterniond::Identity()), 1e-12);
+}
+
+// A displacement is anchored to the estimate: the position at `to` is the estimate at `from`
+// plus the body-frame motion turned by the estimated attitude then (here yawed 90 degrees, so the
+// body's +x is the world's +y), whatever VO's own world frame; it costs state_at's search and
+// propagation, the rotation and the correction with its replay. From before the buffer: dropped.
+TEST(StateEstimator, ADisplacementIsTheMotionFromTheEstimateAtItsStart) {
+  EstimatedState start;
+  start.world_from_body = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitZ()));
+  EstimatorParams params;
+  params.velocity_gain = 0.0;
+  StateEstimator estimator(start, params);
+  const navigate::InertialSample still{0, start.world_from_body.conjugate() * -kGravity, Eigen::Vector3d::Zero()};
+  for (sim::Time t = kImuPeriod; t <= sim::kSecond; t += kImuPeriod) {
+    navigate::InertialSample sample = still;
+    sample.time = t;
+    estimator.add_imu(sample, kGravity);
+  }
+  const Eigen::Isometry3d motion = pose({0.1, 0.0, 0.0}, 0.3);  // VO's turn is not taken
+  const StateAt from = estimator.state_at(500 * sim::kMillisecond);
+  const sim::OpCounts ops = estimator.correct_displacement(500 * sim::kMillisecond, 800 * sim::kMillisecond, motion);
+  EXPECT_LT((estimator.current().position_m - Eigen::Vector3d(0.0, 0.1, 0.0)).norm(), 1e-9);
+  EXPECT_LT(estimator.current().world_from_body.angularDistance(start.world_from_body), 1e-9);
+  EXPECT_EQ(ops.macs_fp32, from.ops.macs_fp32 + kDisplacementMacs + kCorrectionMacs + 52 * 20);  // 20 samples after 0.8 s replayed
+  params.buffer_s = 0.2;
+  StateEstimator short_buffer(start, params);
+  for (sim::Time t = kImuPeriod; t <= sim::kSecond; t += kImuPeriod) {
+    navigate::InertialSample sample = still;
+    sample.time = t;
+    short_buffer.add_imu(sample, kGravity);
+  }
+  short_buffer.correct_displacement(500 * sim::kMillisecond, 900 * sim::kMillisecond, motion);
+  EXPECT_EQ(short_buffer.drops().too_old, 1);
+  EXPECT_EQ(short_buffer.corrections(), 0);
 }
 
 TEST(StateEstimator, ParamsAreValidated) {
