@@ -120,7 +120,3 @@ endif()
 if(MITE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
-
-# Last, once every target exists: each target's precompiled header (cmake/precompiled_headers.cmake).
-include(cmake/precompiled_headers.cmake)
-mite_precompile_headers_everywhere()

@@ -1,6 +1,0 @@
-// Precompiled into every target whose link closure has GoogleTest (cmake/precompiled_headers.cmake).
-// Only ever included by a target's precompiled header: as a system header, so that GCC 12's
-// false -Warray-bounds reports from libstdc++, silent in a normal include, stay silent here too.
-#pragma once
-#pragma GCC system_header
-#include <gtest/gtest.h>
