@@ -8,6 +8,7 @@ add_library(mite_render
   meshes.cpp
   texture_upload.cpp
   renderer.cpp
+  draw_shapes.cpp
   label_stats.cpp
   coverage_bound.cpp
   textures.cpp
