@@ -107,8 +107,8 @@ void print_mission(const nlohmann::json& mission) {
     // A swarm: what teammates reported, apart from the robot's own finds.
     const std::string reported = m["cards_received"].empty()
                                      ? ""
-                                     : ", " + std::to_string(m["targets_reported"].get<std::int64_t>()) + " more reported by teammates (" +
-                                           std::to_string(m["false_reports_received"].get<std::int64_t>()) + " false)";
+                                     : ", " + std::to_string(m["targets_reported"].get<std::int64_t>()) + " more from teammates' true reports (" +
+                                           std::to_string(m["false_reports_received"].get<std::int64_t>()) + " false reports received)";
     std::printf("mission    %s: %s found %lld of %lld targets (%lld false)%s in %.2f s and %s (%s)\n",
                 m["success"].get<bool>() ? "SUCCESS" : "FAILURE", m["robot"].get<std::string>().c_str(),
                 static_cast<long long>(m["targets_found"].get<std::int64_t>()), static_cast<long long>(m["targets_total"].get<std::int64_t>()),
