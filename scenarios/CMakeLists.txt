@@ -45,6 +45,7 @@ add_library(mite_scenarios
   tasks/task_kinds.cpp
   tasks/mission_config.cpp
   tasks/mission_geometry.cpp
+  tasks/mission_estimate.cpp
   tasks/mission_report.cpp
   ${task_kind_sources}
   report/report_json.cpp

@@ -14,7 +14,6 @@
 // the feedback the mission's controllers read, on the same processor.
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <numeric>
 
@@ -23,6 +22,7 @@
 #include "autonomy/explore/energy_return.hpp"
 #include "autonomy/explore/frontier.hpp"
 #include "autonomy/explore/planner.hpp"
+#include "scenarios/tasks/mission_estimate.hpp"
 #include "scenarios/tasks/mission_geometry.hpp"
 #include "scenarios/tasks/mission_report.hpp"
 #include "scenarios/tasks/task.hpp"
@@ -47,14 +47,6 @@ constexpr std::int64_t kSightingFilterComparisons = 6;
 // An inspection gives up after this long, and dwells this many periods once there.
 constexpr sim::Time kInspectionTimeout = 15 * sim::kSecond;
 constexpr int kInspectionDwellPeriods = 15;
-// A range reading turned into a height: qx^2, qy^2 and the range's product (3 MACs), the sum's
-// doubling and the subtraction from 1 (2 element-wise ops).
-constexpr std::int64_t kRangeToHeightMacs = 3;
-constexpr std::int64_t kRangeToHeightElementwiseOps = 2;
-// Two VO poses' difference (inverse of a rigid transform times another): the transposed rotation
-// applied to the translation difference (9) and the rotation product (27).
-constexpr std::int64_t kPoseDifferenceMacs = 36;
-
 class MissionTask : public Task {
  public:
   explicit MissionTask(const TaskConfig& config)
@@ -71,48 +63,27 @@ class MissionTask : public Task {
 
   void on_imu(TaskContext& c, const robots::ImuSample& s, const Eigen::Vector3d& gravity) override {
     start(c);
-    if (phase_ == Phase::ended || !estimator_) return;
-    ops_ += estimator_->add_imu(navigate::InertialSample{s.time, s.specific_force_m_s2, s.angular_rate_rad_s}, gravity);
+    if (phase_ == Phase::ended || !estimate_.estimating()) return;
+    ops_ += estimate_.add_imu(s, gravity);
     c.set_feedback(feedback(c));
-    history_.push_back(feedback(c));
-    while (!history_.empty() && history_.front().time < s.time - sim::from_seconds(m_.estimator_buffer_s)) history_.pop_front();
   }
 
-  // The altimeter's range along the body's -z axis, turned into the body's height above the floor
-  // (the world's plane z = 0, under a body clear of obstacles) with the estimated attitude (the z component of the body's -z axis: 1 - 2 (qx^2 + qy^2)).
   void on_altimeter(TaskContext& c, const robots::AltimeterReading& reading) override {
-    if (phase_ == Phase::ended || !estimator_ || !reading.range_m) return;
-    const Eigen::Quaterniond& q = estimator_->current().world_from_body;
-    const double height = *reading.range_m * (1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
-    ops_.macs_fp32 += kRangeToHeightMacs;
-    ops_.elementwise_ops += kRangeToHeightElementwiseOps;
-    ops_ += estimator_->correct_height(reading.time, height);
+    if (phase_ == Phase::ended || !estimate_.estimating()) return;
+    ops_ += estimate_.add_altimeter(reading);
     c.set_feedback(feedback(c));
   }
 
   void on_pose(TaskContext& c, sim::Time measured_at, const Eigen::Isometry3d& world_from_body, bool updated) override {
-    if (phase_ == Phase::ended || !estimator_) return;
-    const Eigen::Isometry3d pose = m_.ground_robot ? on_floor(world_from_body, floor_height_m_) : world_from_body;
-    if (m_.pose_correction == PoseCorrection::absolute) {
-      ops_ += estimator_->correct(measured_at, pose);
-    } else if (previous_pose_ && updated) {
-      // VO's motion since its previous delivered pose (frame-independent: VO's own world frame
-      // cancels). A pose VO did not update says nothing of the motion up to its frame (it is the
-      // previous pose again, and VO's chain carries on from it): no correction, but the next
-      // displacement starts there, from the estimate then.
-      ops_ += estimator_->correct_displacement(previous_pose_->first, measured_at, previous_pose_->second.inverse() * pose);
-      ops_.macs_fp32 += kPoseDifferenceMacs;
-    }
-    previous_pose_ = {measured_at, pose};
+    if (phase_ == Phase::ended || !estimate_.estimating()) return;
+    ops_ += estimate_.add_pose(measured_at, world_from_body, updated);
     c.set_feedback(feedback(c));
   }
 
   // The estimate at t with the corrections since replayed (a ground robot's held to the floor).
   estimate::StateAt estimate_at(sim::Time t) const override {
-    if (!estimator_ || phase_ == Phase::ended) return {};
-    estimate::StateAt at = estimator_->state_at(t);
-    if (at.state && m_.ground_robot) at.state = on_floor(*at.state, floor_height_m_);
-    return at;
+    if (phase_ == Phase::ended) return {};
+    return estimate_.replayed_at(t);
   }
 
   void on_answer(TaskContext&, const ClassAnswer& answer) override {
@@ -162,33 +133,15 @@ class MissionTask : public Task {
   }
 
  private:
-  // The robot knows where it starts: the estimate begins at its true state then.
   void start(TaskContext& c) {
     if (context_) return;
     context_ = &c;
-    floor_height_m_ = c.body_state().pose.position.z();
-    if (m_.state_source == StateSource::estimate)
-      estimator_.emplace(true_state(c.body_state()), estimate::EstimatorParams{m_.estimator_buffer_s, m_.velocity_gain, m_.height_gain, m_.height_velocity_gain});
+    estimate_.start(c.body_state());
   }
 
-  static estimate::EstimatedState true_state(const sim::BodyState& s) {
-    return {0, s.pose.position, s.linear_velocity, s.pose.orientation};
-  }
-
-  // The state the controllers act on: the estimate, or (state_source "truth") the true state,
-  // which the robot's controllers read at every step when no feedback is set.
-  // A ground robot's estimate is held to the floor.
-  estimate::EstimatedState feedback(const TaskContext& c) const {
-    if (!estimator_) return true_state(c.body_state());
-    return m_.ground_robot ? on_floor(estimator_->current(), floor_height_m_) : estimator_->current();
-  }
-
-  // The estimated state at (or just before) a frame's time, for a card seen in that frame.
-  estimate::EstimatedState state_at(sim::Time t, const estimate::EstimatedState& fallback) const {
-    const auto after = std::upper_bound(history_.begin(), history_.end(), t,
-                                        [](sim::Time v, const estimate::EstimatedState& s) { return v < s.time; });
-    return after == history_.begin() ? fallback : *std::prev(after);
-  }
+  // The state the controllers act on (the robot's controllers read the true state at every step
+  // when no feedback is set).
+  estimate::EstimatedState feedback(const TaskContext& c) const { return estimate_.feedback(c.body_state()); }
 
   void take_answers() {
     const estimate::EstimatedState now = feedback(*context_);
@@ -196,7 +149,7 @@ class MissionTask : public Task {
       // A card cut by the image's border shows less than its width: its distance would be wrong.
       ops_.comparisons += kSightingFilterComparisons;
       if (a.u_min <= 0 || a.v_min <= 0 || a.u_max >= m_.camera_width - 1 || a.v_max >= m_.camera_height - 1) continue;
-      const estimate::EstimatedState then = estimator_ ? state_at(a.frame_time, now) : now;
+      const estimate::EstimatedState then = estimate_.kept_at(a.frame_time, now);
       const explore::CardFix fix = explore::locate_card(ground_camera(m_), world_from_optical(world_from_body(then), context_->camera_mount()),
                                                         explore::PixelBox{a.u_min, a.v_min, a.u_max, a.v_max}, m_.card_width_m,
                                                         m_.card_height_m);
@@ -407,9 +360,7 @@ class MissionTask : public Task {
   explore::FrontierParams frontier_;
   explore::FinderState finder_;
   std::vector<bool> target_found_;
-  std::optional<estimate::StateEstimator> estimator_;
-  std::optional<std::pair<sim::Time, Eigen::Isometry3d>> previous_pose_;  // the last delivered VO pose (poses "displacement")
-  std::deque<estimate::EstimatedState> history_;  // the estimate after each IMU sample, buffer_s long
+  MissionEstimate estimate_{m_};
   std::vector<ClassAnswer> answers_;              // delivered since the last period
   std::vector<Eigen::Vector2d> path_;             // the waypoints still ahead
   std::optional<Eigen::Vector2d> back_off_goal_;
@@ -424,7 +375,6 @@ class MissionTask : public Task {
   std::optional<Eigen::Vector2d> stuck_anchor_;  // where the robot was when it last moved (its estimate)
   sim::Time stuck_since_ = 0;
   int periods_since_plan_ = 0;
-  double floor_height_m_ = 0;  // a ground robot's height at the start
   Phase phase_ = Phase::search;
   sim::OpCounts ops_;  // counted since the last charge
   TaskContext* context_ = nullptr;
