@@ -92,7 +92,12 @@ void remove_dead_runs_debris(const std::string& dir) {
     const std::string name = p.filename().string();
     const auto pid = temp_name_pid(name);
     if (!pid) continue;
-    if (running_mite(*pid))
+    // mite writes regular files and its staging folder, never links: a link at one of its names
+    // is not a running mite's, whatever process has that PID now (links planted at the next
+    // PIDs can name a mite running elsewhere). It is removed, never followed.
+    std::error_code ec;
+    const bool link = fs::is_symlink(fs::symlink_status(p, ec));
+    if (!link && running_mite(*pid))
       throw InputError({"output folder " + dir + ": mite process " + std::to_string(*pid) + " is writing into it (" + name +
                         "); wait for it to finish or choose another folder"});
     debris.push_back(p);

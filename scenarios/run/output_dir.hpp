@@ -25,7 +25,8 @@ bool run_output_name(const std::string& name);
 std::optional<long> temp_name_pid(const std::string& name);
 
 // Removes from `dir` the entries with mite's temporary names whose process is no longer a
-// running mite (this process's own PID counts as gone: nothing of this run is there yet).
+// running mite (this process's own PID counts as gone: nothing of this run is there yet), and
+// every link at such a name (mite never makes links).
 // Throws InputError naming the folder and the PID when a running mite is writing into it.
 void remove_dead_runs_debris(const std::string& dir);
 

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <thread>
 
@@ -138,6 +139,27 @@ TEST(RunKilled, ARunningMiteWritingIntoTheFolderIsNamedAndNotDisturbed) {
   ::kill(p.pid, SIGINT);
   EXPECT_EQ(wait_exit_code(p), 130);
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A link at a temporary name is never a running mite's file (mite writes regular files and its
+// staging folder, never links): even when the name's PID is a mite running elsewhere, as it can
+// be for links planted at the next PIDs while other tests start mite (a CI failure of
+// OutputFolder.LinksPlantedAtTheTemporaryNamesDoNotRedirectTheReport), the link is removed and
+// the run goes on.
+TEST(RunKilled, ALinkNamedAfterAMiteRunningElsewhereIsRemovedNotTakenForItsWriting) {
+  const std::string root = make_temp_dir("busy_link");
+  const auto p = start_mite({"run", kSoak, "--out", root + "/elsewhere", "--trace"});
+  wait_until_running(root + "/elsewhere");
+  const std::string out = root + "/out";
+  fs::create_directories(out);
+  std::ofstream(root + "/victim.txt") << "not mite's";
+  fs::create_symlink(root + "/victim.txt", out + "/.report.json.tmp" + std::to_string(p.pid));
+  const auto next = short_soak_run(out);
+  EXPECT_EQ(next.exit_code, 0) << next.err;
+  EXPECT_FALSE(fs::exists(fs::symlink_status(out + "/.report.json.tmp" + std::to_string(p.pid))));
+  EXPECT_EQ(read_text_file(root + "/victim.txt"), "not mite's");
+  ::kill(p.pid, SIGINT);
+  EXPECT_EQ(wait_exit_code(p), 130);
 }
 
 }  // namespace
