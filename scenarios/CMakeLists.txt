@@ -6,7 +6,7 @@
 
 # The task kinds, one file each (docs/TASKS.md "Adding a task kind"): tasks/KIND.cpp defines
 # task_kind_KIND(). This list is their registration, in the order a scenario's "kind" lists them.
-set(MITE_TASK_KINDS workload visual_odometry classify mission)
+set(MITE_TASK_KINDS workload visual_odometry classify mission estimator)
 
 set(task_kinds_inc "")
 set(task_kind_sources "")

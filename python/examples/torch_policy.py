@@ -1,12 +1,15 @@
 """A PyTorch policy flies the quadrotor to goals, improved by the cross-entropy method in simulated
 time, its MACs charged on board.
 
-The quadrotor (quadrotor_hover.json's, in "control": "mission" with no mission task: its
-controllers fly towards the goal it is given) is commanded every 0.1 s by a small MLP: from the
-goal error of its pose (the estimate when a mission estimates it, else the true state), its
-velocity and the mean of its IMU's specific force since the last step, it picks a goal offset
-of at most 0.4 m. Each call is charged as the network's fp32 MACs (robot.submit). The
-cross-entropy method samples weight vectors around a mean, keeps the best, and moves the mean.
+The quadrotor (quadrotor_hover.json's, in "control": "mission", with its altimeter and an
+`estimator` task: its IMU propagated, its height corrected by the altimeter, and its controllers
+fly towards the goal it is given on that estimate) is commanded every 0.1 s by a small MLP: from
+the goal error of its estimated pose, its estimated velocity and the mean of its IMU's specific
+force since the last step, it picks a goal offset of at most 0.4 m. Neither the policy nor the
+controllers read the true state; only the score (the true distance to the goal at the end) does.
+Each call is charged as the network's fp32 MACs (robot.submit), the estimator's work as its own
+task. The cross-entropy method samples weight vectors around a mean, keeps the best, and moves
+the mean.
 
     PYTHONPATH=build/release/python python3 python/examples/torch_policy.py --iterations 4
 """
@@ -31,6 +34,8 @@ def scenario(duration_s):
     robot = d["robots"][0]
     del robot["command"]
     robot.update(control="mission", linear_velocity_m_s=[0, 0, 0], body_rates_rad_s=[0, 0, 0])
+    robot["altimeter"] = {"enabled": True}
+    robot["tasks"] = [{"name": "estimator", "kind": "estimator", "period_s": PERIOD_S}]
     d["duration_s"] = duration_s
     return d
 
@@ -45,13 +50,15 @@ def macs_of(policy):
 
 
 def episode(policy, weights, goal, duration_s):
-    """Flies to `goal`; returns (final distance m, energy J, the policy's compute J)."""
+    """Flies to `goal` on the robot's estimate; returns (final true distance m, energy J, the
+    policy's compute J)."""
     torch.nn.utils.vector_to_parameters(torch.as_tensor(weights, dtype=torch.float32), policy.parameters())
     sim = mite.Simulation(scenario(duration_s))
     robot = sim.robots[0]
     macs = macs_of(policy)
+    sim.step(PERIOD_S)  # the robot holds where it starts; its estimate begins with the first IMU sample
     while not sim.done:
-        state = robot.estimated_state() or robot.state()
+        state = robot.estimated_state()  # the estimator's, from its first IMU sample on
         imu = robot.imu()
         force = imu[:, 1:3].mean(axis=0) if len(imu) else np.zeros(2)
         x, y = state["position_m"][:2]
@@ -61,7 +68,7 @@ def episode(policy, weights, goal, duration_s):
         robot.submit("policy", macs=macs, precision="fp32")  # its MACs, on board, now
         robot.command((x + offset[0], y + offset[1]), speed=SPEED_M_S)
         sim.step(PERIOD_S)
-    x, y = robot.state()["position_m"][:2]
+    x, y = robot.state()["position_m"][:2]  # the score, never an input
     report = sim.finish()
     entries = report["robots"][0]["energy"]
     policy_j = sum(e["energy_j"] for e in robot.energy()["entries"] if e["component"] == "policy")

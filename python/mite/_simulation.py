@@ -41,10 +41,11 @@ class Robot:
         return {key: tuple(values[a:b]) for key, a, b in _STATE_KEYS}
 
     def estimated_state(self):
-        """The state the robot's controllers act on as its mission last set it (the mission's
-        estimator: IMU propagation corrected by each delivered VO pose, docs/MISSION.md): time_s,
-        position_m, linear_velocity_m_s, orientation_wxyz. None without an estimator (no mission
-        task, or its state_source "truth", where the controllers read the true state)."""
+        """The state the robot's controllers act on as its estimator last set it (a mission's, or
+        an `estimator` task's: IMU propagation corrected by the altimeter and each delivered VO
+        pose, docs/MISSION.md): time_s, position_m, linear_velocity_m_s, orientation_wxyz. None
+        without an estimator (no mission or estimator task, a mission's state_source "truth",
+        where the controllers read the true state) and before the robot's first IMU sample."""
         estimate = self._sim._core.estimated_state(self.index)
         if estimate is None:
             return None

@@ -103,6 +103,28 @@ def test_estimated_state_and_mission_observation_follow_the_run():
     assert oracle.robots[0].estimated_state() is None and oracle.robots[0].mission() is not None
 
 
+def test_an_estimator_task_gives_a_robot_without_a_mission_its_estimate():
+    # The quadrotor of torch_policy.py: no mission, its IMU and altimeter fused by an estimator
+    # task; the controllers and the Python loop fly on that estimate.
+    scenario = {"name": "estimated_hover", "seed": 5, "duration_s": 4.0, "physics": {"dt_s": 0.001},
+                "robots": [{"name": "cf", "kind": "quadrotor", "control": "mission", "position_m": [0, 0, 0.45],
+                            "altimeter": {"enabled": True},
+                            "tasks": [{"name": "estimator", "kind": "estimator", "period_s": 0.1}]}]}
+    sim = mite.Simulation(scenario)
+    robot = sim.robots[0]
+    assert robot.estimated_state() is None  # before the first IMU sample
+    sim.step(0.05)
+    goal = (0.3, 0.2)
+    fly_to(robot, sim, goal, lambda: robot.estimated_state()["position_m"], until=4.0)
+    estimate, truth = robot.estimated_state()["position_m"], robot.state()["position_m"]
+    assert math.hypot(estimate[0] - goal[0], estimate[1] - goal[1]) < 0.03  # where it believes it is
+    error = math.dist(estimate, truth)
+    assert 0 < error < 0.1  # an estimate, not the truth, and near it
+    row = sim.finish()["robots"][0]["estimator"][0]
+    assert row["imu_samples"] == 2001 and row["altimeter_readings"] == 201
+    assert row["position_error_m"] == pytest.approx(error, abs=1e-9)
+
+
 def fly_to(robot, sim, goal, feedback, until):
     """A Python control loop at 20 Hz: command the goal from where the feedback says we are."""
     commands = []

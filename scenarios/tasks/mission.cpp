@@ -9,9 +9,9 @@
 // Counting rule: the estimator's op counts (autonomy/estimate) since the last period plus the
 // counts of every explore:: call of the period (coverage, card fixes, the finder, the planner,
 // the frontier search, the return rule), charged as one on-board invocation per period; the
-// command is applied when that computation is done (its result's delivery). The estimator is
-// charged here rather than as a task kind of its own because it has no result to deliver but
-// the feedback the mission's controllers read, on the same processor.
+// command is applied when that computation is done (its result's delivery). The mission keeps
+// and charges its own estimator (a robot without a mission has the estimator task kind,
+// tasks/estimator.cpp) because the decisions read it on the same processor each period.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -360,7 +360,7 @@ class MissionTask : public Task {
   explore::FrontierParams frontier_;
   explore::FinderState finder_;
   std::vector<bool> target_found_;
-  MissionEstimate estimate_{m_};
+  MissionEstimate estimate_{m_.estimator};
   std::vector<ClassAnswer> answers_;              // delivered since the last period
   std::vector<Eigen::Vector2d> path_;             // the waypoints still ahead
   std::optional<Eigen::Vector2d> back_off_goal_;

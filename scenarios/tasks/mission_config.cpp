@@ -22,6 +22,15 @@ bool inside(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Ve
 
 }  // namespace
 
+void read_estimator_keys(ObjectReader& keys, EstimatorSettings& e) {
+  e.buffer_s = keys.number("buffer_s", e.buffer_s, Range::left_open(0.0, 600.0));
+  e.velocity_gain = keys.number("velocity_gain", e.velocity_gain, Range::closed(0.0, 1.0));
+  e.height_gain = keys.number("height_gain", e.height_gain, Range::closed(0.0, 1.0));
+  e.height_velocity_gain = keys.number("height_velocity_gain", e.height_velocity_gain, Range::closed(0.0, 1.0));
+  e.poses = keys.choice("poses", "absolute", {"absolute", "displacement"}) == "displacement" ? PoseCorrection::displacement
+                                                                                            : PoseCorrection::absolute;
+}
+
 MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
   Problems& problems = context.problems;
   MissionConfig m;
@@ -29,7 +38,7 @@ MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
   if (t.present() && !t.has("targets")) problems.add(path + "/targets", "missing required key (class names to search for)");
   m.target_names = t.strings("targets", {}, 64);
   if (t.has("targets") && m.target_names.empty()) problems.add(path + "/targets", "expected at least one class name");
-  m.state_source = t.choice("state_source", "estimate", {"estimate", "truth"}) == "truth" ? StateSource::truth : StateSource::estimate;
+  m.estimator.state_source = t.choice("state_source", "estimate", {"estimate", "truth"}) == "truth" ? StateSource::truth : StateSource::estimate;
   m.map = t.choice("map", "known", {"known", "bump"}) == "bump" ? MapMode::bump : MapMode::known;
 
   ObjectReader arena = t.object("arena");
@@ -81,12 +90,7 @@ MissionConfig read_mission(ObjectReader& t, TaskReadContext& context) {
     problems.add(path + "/swarm/sector", "expected below /swarm/sectors (" + std::to_string(m.sectors) + "), got " + std::to_string(m.sector));
   swarm.finish();
   ObjectReader estimator = t.object("estimator");
-  m.estimator_buffer_s = estimator.number("buffer_s", m.estimator_buffer_s, Range::left_open(0.0, 600.0));
-  m.velocity_gain = estimator.number("velocity_gain", m.velocity_gain, Range::closed(0.0, 1.0));
-  m.height_gain = estimator.number("height_gain", m.height_gain, Range::closed(0.0, 1.0));
-  m.height_velocity_gain = estimator.number("height_velocity_gain", m.height_velocity_gain, Range::closed(0.0, 1.0));
-  m.pose_correction = estimator.choice("poses", "absolute", {"absolute", "displacement"}) == "displacement" ? PoseCorrection::displacement
-                                                                                                           : PoseCorrection::absolute;
+  read_estimator_keys(estimator, m.estimator);
   estimator.finish();
 
   if (context.camera) {
@@ -110,13 +114,13 @@ void link_mission(TaskConfig& task, const RobotConfig& robot, const std::string&
     problems.add(path + "/kind", "a plain body cannot move on its own: a mission needs a rig, a quadrotor or a walker");
   else if (robot.control != ControlMode::mission)
     problems.add(path + "/kind", "the robot follows its script: set its \"control\" to \"mission\" for the mission to steer it");
-  m.ground_robot = robot.kind == "rig" || robot.kind == "walker";
+  m.estimator.ground_robot = robot.kind == "rig" || robot.kind == "walker";
   const auto has_kind = [&](const std::string& kind) {
     return std::any_of(robot.tasks.begin(), robot.tasks.end(), [&](const TaskConfig& t) { return t.kind == kind; });
   };
   if (std::count_if(robot.tasks.begin(), robot.tasks.end(), [](const TaskConfig& t) { return t.kind == "mission"; }) > 1)
     problems.add(path + "/kind", "a robot has at most one mission");
-  if (m.state_source == StateSource::estimate) {
+  if (m.estimator.state_source == StateSource::estimate) {
     if (!has_kind("visual_odometry"))
       problems.add(path + "/state_source", "\"estimate\" needs a visual_odometry task on the robot (or use \"truth\")");
     if (!robot.imu)

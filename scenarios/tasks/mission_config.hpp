@@ -19,6 +19,19 @@ enum class StateSource { estimate, truth };
 // reset to VO's), or as the displacement since the previous delivered pose, anchored to the
 // estimate and rotated by the gyroscope's attitude (autonomy/estimate/state_estimator.hpp says why).
 enum class PoseCorrection { absolute, displacement };
+// The state estimator's keys (a mission's estimator/*, an estimator task's own) and what the
+// robot's kind adds: a ground robot's estimate is held to the floor (mission_geometry.hpp).
+struct EstimatorSettings {
+  StateSource state_source = StateSource::estimate;
+  double buffer_s = 5.0;
+  double velocity_gain = 0.5;
+  double height_gain = 0.2;  // altimeter readings (height_gain, height_velocity_gain)
+  double height_velocity_gain = 0.02;
+  PoseCorrection poses = PoseCorrection::absolute;
+  bool ground_robot = false;  // a rig or a walker
+};
+// Reads buffer_s, velocity_gain, height_gain, height_velocity_gain and poses from `keys`.
+void read_estimator_keys(ObjectReader& keys, EstimatorSettings& settings);
 // What the robot knows of the obstacles: a prior map of the walls and obstacles, or nothing
 // but the contacts it bumps into.
 enum class MapMode { known, bump };
@@ -34,7 +47,6 @@ struct MissionConfig {
   std::vector<std::string> target_names;  // /targets: class names of the classifier's dataset
   std::vector<int> targets;               // their class ids (resolved against the robot's classify task)
   std::vector<std::string> class_names;   // the dataset's classes, by id
-  StateSource state_source = StateSource::estimate;
   MapMode map = MapMode::known;
   Eigen::Vector2d arena_min_m{0, 0}, arena_max_m{1, 1};
   double cell_m = 0.1;
@@ -60,18 +72,13 @@ struct MissionConfig {
   // strip `sector` of `sectors` equal strips of the arena along x first.
   bool share_finds = false;
   int sector = 0, sectors = 1;
-  double estimator_buffer_s = 5.0;
-  double velocity_gain = 0.5;
-  double height_gain = 0.2;            // altimeter readings (estimator/height_gain, height_velocity_gain)
-  double height_velocity_gain = 0.02;
-  PoseCorrection pose_correction = PoseCorrection::absolute;  // estimator/poses
+  EstimatorSettings estimator;  // /estimator, and state_source and the robot's kind
   // From the rest of the scenario: the robot's camera (coverage footprint, card bearing), the
   // obstacles (map "known"), the cards (scoring only).
   int camera_width = 0, camera_height = 0;
   double fx = 0, fy = 0, cx = 0, cy = 0;
   std::vector<sim::ObstacleSpec> obstacles;
   std::vector<MissionCard> cards;
-  bool ground_robot = false;  // a rig or a walker: its estimate is held to the floor (mission_geometry.hpp)
 };
 
 struct TaskReadContext;

@@ -23,14 +23,14 @@ estimate::EstimatedState true_state(const sim::BodyState& s) { return {0, s.pose
 void MissionEstimate::start(const sim::BodyState& truth) {
   floor_height_m_ = truth.pose.position.z();
   if (m_.state_source == StateSource::estimate)
-    estimator_.emplace(true_state(truth), estimate::EstimatorParams{m_.estimator_buffer_s, m_.velocity_gain, m_.height_gain, m_.height_velocity_gain});
+    estimator_.emplace(true_state(truth), estimate::EstimatorParams{m_.buffer_s, m_.velocity_gain, m_.height_gain, m_.height_velocity_gain});
 }
 
 sim::OpCounts MissionEstimate::add_imu(const robots::ImuSample& s, const Eigen::Vector3d& gravity) {
   if (!estimator_) return {};
   const sim::OpCounts ops = estimator_->add_imu(navigate::InertialSample{s.time, s.specific_force_m_s2, s.angular_rate_rad_s}, gravity);
   history_.push_back(estimated());
-  while (!history_.empty() && history_.front().time < s.time - sim::from_seconds(m_.estimator_buffer_s)) history_.pop_front();
+  while (!history_.empty() && history_.front().time < s.time - sim::from_seconds(m_.buffer_s)) history_.pop_front();
   return ops;
 }
 
@@ -50,7 +50,7 @@ sim::OpCounts MissionEstimate::add_pose(sim::Time measured_at, const Eigen::Isom
   if (!estimator_) return {};
   sim::OpCounts ops;
   const Eigen::Isometry3d pose = m_.ground_robot ? on_floor(world_from_body, floor_height_m_) : world_from_body;
-  if (m_.pose_correction == PoseCorrection::absolute) {
+  if (m_.poses == PoseCorrection::absolute) {
     ops += estimator_->correct(measured_at, pose);
   } else if (previous_pose_ && updated) {
     // VO's motion since its previous delivered pose (frame-independent: VO's own world frame

@@ -25,7 +25,7 @@ estimate::EstimatedState true_state(const sim::BodyState& s);
 
 class MissionEstimate {
  public:
-  explicit MissionEstimate(const MissionConfig& mission) : m_(mission) {}
+  explicit MissionEstimate(const EstimatorSettings& settings) : m_(settings) {}
 
   // The robot knows where it starts: the estimate begins at its true state then.
   void start(const sim::BodyState& truth);
@@ -48,7 +48,7 @@ class MissionEstimate {
  private:
   estimate::EstimatedState estimated() const;
 
-  const MissionConfig& m_;
+  EstimatorSettings m_;
   std::optional<estimate::StateEstimator> estimator_;
   std::optional<std::pair<sim::Time, Eigen::Isometry3d>> previous_pose_;  // the last delivered VO pose (poses "displacement")
   std::deque<estimate::EstimatedState> history_;  // the estimate after each IMU sample, buffer_s long

@@ -128,7 +128,7 @@ json mission_json(const MissionConfig& m, const MissionLog& log) {
       {"task", log.task},
       {"success", all_found && log.end_reason == "home"},
       {"end", log.end_reason},
-      {"state_source", m.state_source == StateSource::truth ? "truth" : "estimate"},
+      {"state_source", m.estimator.state_source == StateSource::truth ? "truth" : "estimate"},
       {"map", m.map == MapMode::known ? "known" : "bump"},
       {"mission_time_s", end_s},
       {"targets", targets},

@@ -201,7 +201,7 @@ void link_visual_odometry(TaskConfig& task, const RobotConfig& robot, const std:
     problems.add(path + "/scale_source", "\"estimate\" needs the robot's state estimate, which its mission task keeps, and this robot has none (use \"truth\" or \"imu\")");
     return;
   }
-  if (const auto* m = std::any_cast<MissionConfig>(&mission->settings)) vo.controllers_read_truth = m->state_source == StateSource::truth;
+  if (const auto* m = std::any_cast<MissionConfig>(&mission->settings)) vo.controllers_read_truth = m->estimator.state_source == StateSource::truth;
 }
 
 }  // namespace
