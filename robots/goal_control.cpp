@@ -70,8 +70,12 @@ FlightReference advance_reference(const GoalControlParams& params, const FlightR
     next.position_m.head<2>() += to_goal * (step / distance);
     next.velocity_m_s.head<2>() = to_goal * (step / dt_s / distance);
   }
-  if (goal.yaw_rad) next.yaw_rad = *goal.yaw_rad;
-  else if (distance > params.arrival_radius_m) next.yaw_rad = std::atan2(to_goal.y(), to_goal.x());
+  std::optional<double> yaw = goal.yaw_rad;
+  if (!yaw && distance > params.arrival_radius_m) yaw = std::atan2(to_goal.y(), to_goal.x());
+  if (yaw) {
+    const double max_turn = params.max_yaw_rate_rad_s * dt_s;
+    next.yaw_rad = wrap_angle(previous.yaw_rad + std::clamp(wrap_angle(*yaw - previous.yaw_rad), -max_turn, max_turn));
+  }
   return next;
 }
 

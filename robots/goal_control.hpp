@@ -6,7 +6,8 @@
 //     the last position_gain^-1 seconds; a yaw rate towards the wanted heading;
 //   - quadrotor: a reference point that moves towards the goal at the cruise speed, never more
 //     than leash_m ahead of the feedback position, fed to the position loop (flight_controller's
-//     position_hold) with its velocity as feed-forward, like a scripted path;
+//     position_hold) with its velocity as feed-forward, like a scripted path; its heading turns
+//     towards the wanted one at most max_yaw_rate_rad_s (a camera spun faster loses VO's track);
 //   - walker: steering by differential stride: the swing amplitudes of the legs on the inside of
 //     the turn shrink and those on the outside grow, in proportion to the heading error; it stands
 //     still (legs vertical) once within arrival_radius_m of the goal.
@@ -38,7 +39,7 @@ struct GoalControlParams {
   double arrival_radius_m = 0.01;     // closer than this the goal is reached: no turn to face travel
   double position_gain_per_s = 2.0;   // rig: speed = min(cruise, gain x distance)
   double yaw_gain_per_s = 3.0;        // rig: yaw rate = gain x heading error
-  double max_yaw_rate_rad_s = 2.0;    // rig: at most
+  double max_yaw_rate_rad_s = 2.0;    // rig and quadrotor: at most
   double leash_m = 0.15;              // quadrotor: how far the reference may run ahead
   double turn_gain_per_rad = 1.5;     // walker: turn = gain x heading error, in [-1, 1]
   double max_stride_scale = 1.5;      // walker: an outside leg's swing amplitude at most this x its gait's
@@ -68,7 +69,8 @@ struct FlightReference {
 };
 // The reference one step of `dt_s` later: `previous` moved towards the goal (at `height_m`) by
 // at most speed x dt, and not at all while it is leash_m or more ahead of the feedback position.
-// Its yaw is the goal's, or the direction it moves in, or (at rest) the previous one.
+// Its yaw turns towards the goal's, or the direction it moves in, by at most max_yaw_rate_rad_s x
+// dt; at rest it keeps the previous one.
 FlightReference advance_reference(const GoalControlParams& params, const FlightReference& previous,
                                   const GroundGoal& goal, const GoalFeedback& feedback, double height_m, double dt_s);
 

@@ -66,6 +66,29 @@ TEST(GoalControl, QuadrotorReferenceMovesAtCruiseSpeedOnALeash) {
   EXPECT_NEAR(last.velocity_m_s.x(), 0.1, 1e-9);
 }
 
+// The reference's heading turns at most max_yaw_rate_rad_s: an instant half turn (the direction
+// of travel jumping with a new waypoint) spun the quadrotor at up to 4.5 rad/s, 26 degrees
+// between two 10 Hz frames, and on explore_quadrotor_mission seed 9 its estimate's error grew
+// about 2.5 times faster per period in those turns than in slow ones (docs/MISSION.md).
+TEST(GoalControl, QuadrotorReferenceTurnsAtMostAtTheMaximumYawRate) {
+  const GoalControlParams p;  // 2 rad/s
+  FlightReference r;
+  r.position_m = {0, 0, 0.4};
+  r.yaw_rad = 0.0;
+  const GroundGoal behind{{-1.0, 0.0}, 0.2, std::nullopt};
+  const FlightReference next = advance_reference(p, r, behind, at({0, 0, 0.4}, 0.0), 0.4, 0.01);
+  EXPECT_NEAR(std::abs(next.yaw_rad), p.max_yaw_rate_rad_s * 0.01, 1e-12);
+  // A heading asked for (facing a card) is turned to at the same rate, the short way round.
+  FlightReference near_pi = r;
+  near_pi.yaw_rad = 3.1;
+  const GroundGoal facing{{0.0, 0.0}, 0.2, -3.1};
+  const FlightReference across = advance_reference(p, near_pi, facing, at({0, 0, 0.4}, 3.1), 0.4, 0.01);
+  EXPECT_NEAR(across.yaw_rad, wrap_angle(3.1 + 0.02), 1e-12);
+  // Close to the wanted heading it lands on it.
+  const GroundGoal ahead{{1.0, 0.0}, 0.2, 0.005};
+  EXPECT_NEAR(advance_reference(p, r, ahead, at({0, 0, 0.4}, 0.0), 0.4, 0.01).yaw_rad, 0.005, 1e-12);
+}
+
 TEST(GoalControl, WalkerTurnsTowardsTheGoalByStrideDifferential) {
   GoalControlParams p;
   p.arrival_radius_m = 0.02;
