@@ -92,10 +92,10 @@ class MissionTask : public Task {
 
   // A teammate's find, taken on trust (the robot cannot tell a false one without going to look):
   // it counts the target as found and stops searching for it. The report scores it against the
-  // truth apart from the robot's own finds (docs/MISSION.md, "A swarm").
+  // truth apart from the robot's own finds (docs/MISSION.md, "A swarm"). A robot whose mission
+  // has ended still receives (and pays for) the broadcast: its report lists the card too.
   bool takes_shared_cards() const override { return true; }
   void on_shared_card(TaskContext& c, const SharedCard& card) override {
-    if (phase_ == Phase::ended) return;
     log_.received.push_back({card.from, card.class_id, card.found_at, c.now(), card.position_m});
     for (std::size_t i = 0; i < m_.targets.size(); ++i)
       if (m_.targets[i] == card.class_id) target_found_[i] = true;
