@@ -4,8 +4,12 @@
 // models are drawn from named streams; malformed KITTI files are refused with file and line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -244,4 +248,74 @@ TEST(KittiVo, SweepsRunItAsAnyScenario) {
   EXPECT_EQ(std::count(results.begin(), results.end(), '\n'), 4);
   const json summary = json::parse(read_text_file(dir + "/sweep/summary.json"));
   EXPECT_NE(summary.dump().find("/errors/mse_m2"), std::string::npos);
+}
+
+// The paper's scale (docs/RESULTS.md): three rendered 1241x376 sequences, easy / medium / hard
+// as the paper's KITTI 03 / 06 / 00. They share the camera (KITTI's P0 at 10 Hz), the VO config
+// and the sweeps, which differ only in the sequence they name; easy turns less than medium, and
+// hard moves faster and turns by more than the camera's horizontal field of view within 2 s, so
+// every tracked point leaves the image and the fixed re-detect rule fires (medium turns by less
+// than a tenth of it in 2 s).
+TEST(KittiScale, TheThreeSequencesShareCameraVoAndSweepsAndDifferInPath) {
+  const std::string experiments = std::string(MITE_SOURCE_DIR) + "/scenarios/experiments/";
+  const auto read = [&](const std::string& file) { return json::parse(read_text_file(experiments + file)); };
+  struct PathFigures {
+    double speed_m_s = 0.0, turn_rate_deg_s = 0.0, turn_in_2_s_deg = 0.0;
+  };
+  // From the waypoints the rig's spline passes through, up to the scenario's duration.
+  const auto figures = [](const json& scenario) {
+    const json& w = scenario["robots"][0]["waypoints"];
+    const double end = scenario["duration_s"].get<double>();
+    PathFigures f;
+    for (std::size_t i = 1; i < w.size() && w[i - 1]["t_s"].get<double>() < end; ++i) {
+      const double dt = w[i]["t_s"].get<double>() - w[i - 1]["t_s"].get<double>();
+      const double dx = w[i]["position_m"][0].get<double>() - w[i - 1]["position_m"][0].get<double>();
+      const double dy = w[i]["position_m"][1].get<double>() - w[i - 1]["position_m"][1].get<double>();
+      f.speed_m_s = std::max(f.speed_m_s, std::hypot(dx, dy) / dt);
+      f.turn_rate_deg_s = std::max(f.turn_rate_deg_s, std::abs(w[i]["yaw_deg"].get<double>() - w[i - 1]["yaw_deg"].get<double>()) / dt);
+      for (std::size_t j = i; j < w.size() && w[j]["t_s"].get<double>() - w[i - 1]["t_s"].get<double>() <= 2.0; ++j) {
+        f.turn_in_2_s_deg = std::max(f.turn_in_2_s_deg, std::abs(w[j]["yaw_deg"].get<double>() - w[i - 1]["yaw_deg"].get<double>()));
+      }
+    }
+    return f;
+  };
+  const json medium = read("trajectories/kitti_scale_medium.json");
+  const json& camera = medium["robots"][0]["camera"];
+  EXPECT_EQ(camera["width"], 1241);
+  EXPECT_EQ(camera["height"], 376);
+  EXPECT_EQ(camera["rate_hz"], 10);
+  EXPECT_EQ(camera["intrinsics"]["fx"], 718.856);
+  const double horizontal_fov_deg =
+      2.0 * std::atan(camera["intrinsics"]["cx"].get<double>() / camera["intrinsics"]["fx"].get<double>()) * 180.0 / std::numbers::pi;
+  std::map<std::string, PathFigures> paths{{"medium", figures(medium)}};
+  for (const std::string name : {"easy", "hard"}) {
+    SCOPED_TRACE(name);
+    const std::string trajectory = "trajectories/kitti_scale_" + name + ".json";
+    ASSERT_NO_THROW(mite::scenarios::load_scenario_file(experiments + trajectory));
+    const json doc = read(trajectory);
+    EXPECT_EQ(doc["name"], "kitti_scale_" + name);
+    EXPECT_EQ(doc["robots"][0]["camera"], camera);
+    EXPECT_EQ(doc["outputs"], medium["outputs"]);
+    paths[name] = figures(doc);
+
+    json vo = read("kitti_scale/vo_" + name + ".json");
+    EXPECT_EQ(vo["sequence"], "../../../out/kitti_scale_" + name + "/kitti/rig/sequences/00");
+    EXPECT_EQ(vo["poses"], "../../../out/kitti_scale_" + name + "/kitti/rig/poses/00.txt");
+    json medium_vo = read("kitti_scale/vo_medium.json");
+    for (const char* key : {"sequence", "poses"}) vo.erase(key), medium_vo.erase(key);
+    EXPECT_EQ(vo, medium_vo) << "the VO config may differ only in the sequence it reads";
+
+    for (const std::string kind : {"static", "dynamic"}) {
+      json sweep = read("kitti_scale_" + name + "_" + kind + "_noise.json");
+      EXPECT_EQ(sweep["name"], "kitti_scale_" + name + "_" + kind + "_noise");
+      EXPECT_EQ(sweep["scenario"], "kitti_scale/vo_" + name + ".json");
+      json medium_sweep = read("kitti_scale_" + kind + "_noise.json");
+      for (const char* key : {"name", "scenario"}) sweep.erase(key), medium_sweep.erase(key);
+      EXPECT_EQ(sweep, medium_sweep) << kind << ": the sweep may differ only in its name and sequence";
+    }
+  }
+  EXPECT_LT(paths["easy"].turn_rate_deg_s, paths["medium"].turn_rate_deg_s);
+  EXPECT_GE(paths["hard"].speed_m_s, 2.0 * paths["medium"].speed_m_s);
+  EXPECT_GT(paths["hard"].turn_in_2_s_deg, horizontal_fov_deg);
+  EXPECT_LT(2.0 * paths["medium"].turn_rate_deg_s, 0.1 * horizontal_fov_deg);
 }

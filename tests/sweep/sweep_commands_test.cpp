@@ -72,7 +72,8 @@ TEST(ExperimentSweeps, EveryExperimentSweepFileIsValid) {
   // Navigation (docs/RESULTS.md): the medium trajectory's sweeps and the easy and hard ones'.
   for (const char* name : {"nav_static_noise", "nav_static_noise_redetect", "nav_dynamic_noise", "nav_detectors", "nav_dt_range",
                            "nav_slipd_static_noise", "nav_easy_static_noise", "nav_easy_dynamic_noise", "nav_hard_static_noise",
-                           "nav_hard_dynamic_noise", "kitti_scale_static_noise", "kitti_scale_dynamic_noise"}) {
+                           "nav_hard_dynamic_noise", "kitti_scale_static_noise", "kitti_scale_dynamic_noise", "kitti_scale_easy_static_noise",
+                           "kitti_scale_easy_dynamic_noise", "kitti_scale_hard_static_noise", "kitti_scale_hard_dynamic_noise"}) {
     EXPECT_TRUE(names.contains(name)) << name << ".json: not among the experiment sweep files validated here";
   }
 }
