@@ -9,6 +9,7 @@ add_library(mite_navigate
   keypoint_detector.cpp
   pyramidal_lk.cpp
   relative_pose.cpp
+  ground_plane.cpp
   visual_odometry.cpp
   inertial_odometry.cpp
   trajectory.cpp

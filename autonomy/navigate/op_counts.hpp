@@ -50,18 +50,33 @@ struct RansacWork {
   RansacWork& operator+=(const RansacWork& other);
 };
 
+// Work of the ground-plane scale fits (autonomy/navigate/ground_plane.hpp, whose counting rule
+// ops() applies).
+struct GroundPlaneWork {
+  std::uint64_t rays = 0;                // correspondences tried
+  std::uint64_t below_horizon = 0;       // of them, below the horizon: their parallax measured
+  std::uint64_t with_parallax = 0;       // of those, with parallax: triangulated
+  std::uint64_t heights = 0;             // positive depths, sorted and searched
+  std::uint64_t search_comparisons = 0;  // per fit of n heights: n ceil(log2 n) + 2 n
+  std::uint64_t fits = 0;                // fits made
+
+  GroundPlaneWork& operator+=(const GroundPlaneWork& other);
+  sim::OpCounts ops() const;
+};
+
 // Everything one visual-odometry step did.
 struct VoStepWork {
   DetectorWork detector;
   TrackerWork tracker;
   RansacWork ransac;
+  GroundPlaneWork ground_plane;  // with the ground-plane scale only
 
   VoStepWork& operator+=(const VoStepWork& other);
   // What energy/ prices, by the counting rule of docs/TASKS.md (fp32 throughout): detector MACs
   // as they are; Lucas-Kanade 2 MACs per window-pixel visit (the gradient-times-residual
   // products); 15 MACs per Sampson residual and 12 per cheirality triangulation; one
   // element-wise op per pyramid pixel built; the detector's and non-maximum suppression's
-  // comparisons.
+  // comparisons; and the ground-plane fits' own rule.
   sim::OpCounts ops() const;
 };
 
@@ -93,6 +108,7 @@ inline VoStepWork& VoStepWork::operator+=(const VoStepWork& o) {
   detector += o.detector;
   tracker += o.tracker;
   ransac += o.ransac;
+  ground_plane += o.ground_plane;
   return *this;
 }
 
@@ -102,6 +118,7 @@ inline sim::OpCounts VoStepWork::ops() const {
                                                15 * ransac.residual_evaluations + 12 * ransac.triangulations);
   counts.elementwise_ops = static_cast<std::int64_t>(tracker.pyramid_pixels);
   counts.comparisons = static_cast<std::int64_t>(detector.comparisons + detector.nms_comparisons);
+  counts += ground_plane.ops();
   return counts;
 }
 

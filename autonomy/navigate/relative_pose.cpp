@@ -31,8 +31,8 @@ RelativePose recover_relative_pose(const cv::Mat& essential, const std::vector<c
   for (std::size_t k = 0; k < used.size(); ++k) {
     const cv::Point2f& a = points1[used[k]];
     const cv::Point2f& b = points2[used[k]];
-    rays1[k] = {(a.x - camera.cx) / camera.fx, (a.y - camera.cy) / camera.fy, 1.0};
-    rays2[k] = {(b.x - camera.cx) / camera.fx, (b.y - camera.cy) / camera.fy, 1.0};
+    rays1[k] = pixel_ray(a, camera);
+    rays2[k] = pixel_ray(b, camera);
   }
 
   RelativePose best;
@@ -43,16 +43,8 @@ RelativePose recover_relative_pose(const cv::Mat& essential, const std::vector<c
     const cv::Vec3d& tc = translations[c];
     std::size_t count = 0;
     for (std::size_t k = 0; k < used.size(); ++k) {
-      // depth2 * x2 = depth1 * R x1 + t, least squares in (depth1, depth2).
-      const cv::Vec3d a = r * rays1[k];
-      const cv::Vec3d& b = rays2[k];
-      const double aa = a.dot(a), ab = a.dot(b), bb = b.dot(b);
-      const double at = a.dot(tc), bt = b.dot(tc);
-      const double det = ab * ab - aa * bb;
-      if (det == 0.0) continue;
-      const double depth1 = (bb * at - ab * bt) / det;
-      const double depth2 = (ab * at - aa * bt) / det;
-      if (depth1 > 0.0 && depth1 < distance_limit && depth2 > 0.0 && depth2 < distance_limit) ++count;
+      const std::optional<RayDepths> d = triangulate_depths(r, tc, rays1[k], rays2[k]);
+      if (d && d->depth1 > 0.0 && d->depth1 < distance_limit && d->depth2 > 0.0 && d->depth2 < distance_limit) ++count;
     }
     if (!have_best || count > best_count) {
       have_best = true;

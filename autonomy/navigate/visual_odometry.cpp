@@ -46,6 +46,7 @@ sim::Problems VoParams::validate() const {
   sim::append_nested(problems, "klt", klt.validate());
   sim::append_nested(problems, "ransac", ransac.validate());
   if (min_inliers < 5) problems.push_back("min_inliers: expected an integer >= 5 (the essential matrix needs 5 points)");
+  sim::append_nested(problems, "ground_plane", ground_plane.validate());
   sim::require_non_negative(problems, "min_scale", min_scale);
   return problems;
 }
@@ -104,7 +105,8 @@ std::vector<cv::Point2f> detect_points(const cv::Mat& image, const VoParams& par
 
 }  // namespace
 
-VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const VoParams& params) {
+VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const VoParams& params,
+                     const GroundPlaneCue* ground) {
   if (image.empty() || image.type() != CV_8UC1) throw std::invalid_argument("vo_step: expected a non-empty 8-bit single-channel image");
   if (state.started && image.size() != state.previous_image.size()) {
     throw std::invalid_argument("vo_step: frame size differs from the previous frame");
@@ -189,10 +191,28 @@ VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const V
         const RelativePose recovered = recover_relative_pose(essential, points, previous_kept, params.camera, inlier_mask);
         result.work.ransac.triangulations = recovered.triangulations;
         result.inliers = recovered.inliers;
-        if (result.inliers >= params.min_inliers && scale > params.min_scale) {
+        if (ground != nullptr && result.inliers >= params.min_inliers) {
+          const GroundPlaneFit fit = fit_ground_plane(recovered, points, previous_kept, params.camera, inlier_mask, *ground,
+                                                      params.ground_plane);
+          result.work.ground_plane += fit.work;
+          if (fit.scale) {
+            const double a = params.ground_plane.smoothing;
+            state.ground_scale = state.ground_scale ? a * *state.ground_scale + (1.0 - a) * *fit.scale : *fit.scale;
+          }
+          result.ground_plane = fit;
+        }
+        // With the floor's scale, a frame whose camera only turned still turns the pose: by the
+        // robot's measured rotation when the cue has it (the essential matrix of a turn on the
+        // spot is degenerate, its rotation unreliable), else by the recovered one.
+        const bool turned_only = ground != nullptr && result.ground_plane && !result.ground_plane->moved;
+        if (ground != nullptr) scale = turned_only ? 0.0 : state.ground_scale.value_or(0.0);
+        result.scale = scale;
+        if (result.inliers >= params.min_inliers && (scale > params.min_scale || turned_only)) {
+          const cv::Matx33d& rotation =
+              turned_only && ground->previous_from_current ? *ground->previous_from_current : recovered.rotation;
           Pose relative = Pose::Identity();
           for (int r = 0; r < 3; ++r) {
-            for (int c = 0; c < 3; ++c) relative.linear()(r, c) = recovered.rotation(r, c);
+            for (int c = 0; c < 3; ++c) relative.linear()(r, c) = rotation(r, c);
             relative.translation()(r) = scale * recovered.translation(r);
           }
           result.relative = relative;

@@ -12,9 +12,11 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "autonomy/navigate/ground_plane.hpp"
 #include "autonomy/navigate/keypoint_detector.hpp"
 #include "autonomy/navigate/op_counts.hpp"
 #include "autonomy/navigate/pinhole_camera.hpp"
@@ -78,6 +80,7 @@ struct VoParams {
   std::size_t min_tracked = 0;
   std::size_t min_inliers = 8;  // fewer pose inliers than this: the pose is not updated
   double min_scale = 0.0;       // scale <= min_scale: the pose is not updated (robot at rest)
+  GroundPlaneParams ground_plane;  // used when vo_step is given a GroundPlaneCue
 
   sim::Problems validate() const;
 };
@@ -90,6 +93,9 @@ struct VoState {
   std::vector<cv::Point2f> previous_points;
   Pose pose = Pose::Identity();
   DetectorState detector;
+  // With a ground-plane cue: the scale of the last frame whose fit found the floor, smoothed
+  // (GroundPlaneParams::smoothing); none before the first.
+  std::optional<double> ground_scale;
 };
 
 VoState initial_vo_state(const VoParams& params);
@@ -103,12 +109,20 @@ struct VoStepResult {
   bool redetected = false;
   std::size_t detected = 0;   // keypoints found when re-detecting
   double detector_threshold = 0.0;  // threshold of this frame's detection, if any
+  double scale = 0.0;               // the distance the translation was scaled to
+  std::optional<GroundPlaneFit> ground_plane;  // with a cue, on a frame whose pose was recovered
   VoStepWork work;
 };
 
 // Consumes one 8-bit single-channel frame. `scale` is the distance travelled since the previous
-// frame (ignored on the first frame).
-VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const VoParams& params);
+// frame (ignored on the first frame). With `ground` (what the robot knows of the floor at this
+// frame), the scale is the floor's instead (autonomy/navigate/ground_plane.hpp): the fit of this
+// frame's correspondences smoothed into VoState::ground_scale, which a frame without enough floor
+// points keeps (the motion as fast as at the last fit); `scale` is then ignored. A frame whose fit
+// says the camera only turned (GroundPlaneFit::moved false) turns the pose, by the cue's measured
+// rotation when it has one, and does not move it.
+VoStepResult vo_step(VoState& state, const cv::Mat& image, double scale, const VoParams& params,
+                     const GroundPlaneCue* ground = nullptr);
 
 // Runs vo_step over a sequence; returns one pose per frame and adds all work to `total`.
 Trajectory run_visual_odometry(const std::vector<cv::Mat>& images, const std::vector<double>& scales,

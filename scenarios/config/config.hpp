@@ -36,8 +36,9 @@ namespace mite::scenarios {
 // between frames (the classic KITTI monocular set-up, an oracle), the robot's own IMU
 // dead-reckoned from its true state at the first frame (autonomy/navigate/inertial_odometry.hpp,
 // never corrected), or the robot's state estimate (its mission's estimator: IMU propagation
-// corrected by VO's own delivered poses, autonomy/estimate).
-enum class ScaleSource { truth, imu, estimate };
+// corrected by VO's own delivered poses, autonomy/estimate), or the floor seen by the camera at
+// a known height (autonomy/navigate/ground_plane.hpp).
+enum class ScaleSource { truth, imu, estimate, ground_plane };
 const char* to_string(ScaleSource source);
 
 // Visual odometry on the robot's camera frames (autonomy/navigate).
@@ -48,6 +49,10 @@ struct VisualOdometryConfig {
   // oracle baseline): the state its controllers act on is the true one (set when the robot's
   // tasks are linked).
   bool controllers_read_truth = false;
+  // Scale source "ground_plane": the camera's height above the floor as the robot's design
+  // states it (ground_plane/camera_height_m); none: the height in the robot's state estimate
+  // (a ground robot's start height with its mount, a flying robot's altimeter-fused height).
+  std::optional<double> camera_height_m;
 };
 
 // A classifier on the robot's camera frames: whenever a card fills enough of the view, the crop

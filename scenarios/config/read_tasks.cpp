@@ -57,6 +57,7 @@ const char* to_string(ScaleSource source) {
   switch (source) {
     case ScaleSource::imu: return "imu";
     case ScaleSource::estimate: return "estimate";
+    case ScaleSource::ground_plane: return "ground_plane";
     case ScaleSource::truth: break;
   }
   return "truth";
@@ -99,8 +100,23 @@ VisualOdometryConfig read_visual_odometry(ObjectReader& t, const std::optional<C
     }
   }
   p.min_tracked = static_cast<std::size_t>(t.integer("min_tracked", 0, 0, 1'000'000));
-  const std::string scale = t.choice("scale_source", "truth", {"truth", "imu", "estimate"});
-  vo.scale_source = scale == "imu" ? ScaleSource::imu : scale == "estimate" ? ScaleSource::estimate : ScaleSource::truth;
+  const std::string scale = t.choice("scale_source", "truth", {"truth", "imu", "estimate", "ground_plane"});
+  vo.scale_source = scale == "imu"            ? ScaleSource::imu
+                    : scale == "estimate"     ? ScaleSource::estimate
+                    : scale == "ground_plane" ? ScaleSource::ground_plane
+                                              : ScaleSource::truth;
+  ObjectReader ground = t.object("ground_plane");
+  if (ground.present() && vo.scale_source != ScaleSource::ground_plane)
+    problems.add(ground.path(), "only with scale_source \"ground_plane\" (it is \"" + scale + "\")");
+  navigate::GroundPlaneParams& g = p.ground_plane;
+  g.min_depression_deg = ground.number("min_depression_deg", g.min_depression_deg, Range{0.0, 90.0, true, true});
+  g.band = ground.number("band", g.band, Range::left_open(0.0, 1.0));
+  g.min_points = static_cast<std::size_t>(ground.integer("min_points", static_cast<std::int64_t>(g.min_points), 1, 100'000));
+  g.smoothing = ground.number("smoothing", g.smoothing, Range{0.0, 1.0, false, true});
+  g.min_parallax_px = ground.number("min_parallax_px", g.min_parallax_px, Range::closed(0.0, 1000.0));
+  const double camera_height = ground.number("camera_height_m", 0.0, Range::left_open(0.0, 10.0));
+  if (ground.has("camera_height_m")) vo.camera_height_m = camera_height;
+  ground.finish();
   ObjectReader klt = t.object("klt");
   p.klt.tracker = klt.choice("tracker", "mite", {"mite", "opencv"}) == "opencv" ? navigate::KltTracker::opencv
                                                                                : navigate::KltTracker::mite;

@@ -1,5 +1,6 @@
 // The visual_odometry task: monocular VO (autonomy/navigate) on every camera frame, its scale
-// from the camera's true motion or from the robot's IMU, each pose delivered through the
+// from the camera's true motion, the robot's IMU, its state estimate or the floor at the
+// camera's known height, each pose delivered through the
 // placement machinery and, when it arrives, handed to the robot's other tasks as the body's
 // world pose at the frame's time (the robot's state estimator). Counting rule: navigate::VoStepWork::ops() plus the inertial
 // dead reckoning's MACs per IMU sample; the frame goes up, a 3x4 float pose comes back.
@@ -15,6 +16,7 @@
 #include "robots/camera_mount.hpp"
 #include "scenarios/config/read_tasks.hpp"
 #include "scenarios/tasks/mission_config.hpp"
+#include "scenarios/tasks/mission_estimate.hpp"
 #include "scenarios/tasks/numeric_guards.hpp"
 #include "scenarios/tasks/task.hpp"
 #include "scenarios/tasks/vo_metrics.hpp"
@@ -29,6 +31,13 @@ namespace {
 // a square root).
 constexpr std::int64_t kEstimateScaleMacs = 2 * (12 + 9) + 3;
 constexpr std::int64_t kEstimateScaleElementwiseOps = 2 * 3 + 3 + 1;
+// Scale source "ground_plane", per frame (besides the estimator's counts of finding the two
+// states): each frame's camera rotation from the estimated attitude (the quaternion's rotation
+// matrix, 12 products; its product with the fixed mount-to-optical rotation, 27 MACs), the
+// rotation between them (27), the camera's height (the mount's lever arm, 3 MACs, and the
+// position added, 1 op) and the down direction (3 negations).
+constexpr std::int64_t kGroundCueMacs = 2 * (12 + 27) + 27 + 3;
+constexpr std::int64_t kGroundCueElementwiseOps = 1 + 3;
 
 class VisualOdometryTask : public Task {
  public:
@@ -59,9 +68,20 @@ class VisualOdometryTask : public Task {
     } else if (settings_->scale_source == ScaleSource::estimate && !settings_->controllers_read_truth) {
       scale = truth_.empty() ? 0.0 : estimate_scale(context, estimate_ops);
     }
+    std::optional<navigate::GroundPlaneCue> ground;
+    if (settings_->scale_source == ScaleSource::ground_plane) {
+      scale = 0.0;  // without the robot's state the floor cannot be placed: the pose is held
+      ground = ground_plane_cue(context, estimate_ops);
+    }
     const render::Image& frame = context.frame();
     const cv::Mat image(frame.height, frame.width, CV_8UC1, const_cast<std::uint8_t*>(frame.pixels.data()));
-    const navigate::VoStepResult step = navigate::vo_step(state_, image.clone(), scale, settings_->params);
+    const navigate::VoStepResult step =
+        navigate::vo_step(state_, image.clone(), scale, settings_->params, ground ? &*ground : nullptr);
+    if (step.ground_plane) {
+      ++ground_fits_;
+      ground_floor_points_ += static_cast<std::int64_t>(step.ground_plane->floor_points);
+      ground_fits_with_floor_ += step.ground_plane->scale.has_value();
+    }
     check_vo_pose(step.pose, context.robot_name(), config_->name, context.now());
     const std::size_t index = estimate_.size();
     estimate_.push_back(index == 0 ? navigate::Pose::Identity() : estimate_.back());  // until its result arrives
@@ -120,6 +140,10 @@ class VisualOdometryTask : public Task {
                           {"path_length_m", path_length(truth_)},
                           {"trajectory_csv", csv}};
     if (frames > 0) row["work_per_frame"] = vo_work_per_frame_json(work_, frames);
+    if (settings_->scale_source == ScaleSource::ground_plane)
+      row["ground_plane"] = {{"fits", ground_fits_},
+                             {"fits_with_floor", ground_fits_with_floor_},
+                             {"mean_floor_points", ground_fits_ ? static_cast<double>(ground_floor_points_) / static_cast<double>(ground_fits_) : 0.0}};
     add_vo_accuracy_json(row, estimate_, truth_);
     if (const auto kitti = outputs.kitti_estimate(config_->name, produced_)) {
       row["kitti_estimate"] = kitti->first;
@@ -148,6 +172,48 @@ class VisualOdometryTask : public Task {
     ops.macs_fp32 += kEstimateScaleMacs;
     ops.elementwise_ops += kEstimateScaleElementwiseOps;
     return (camera(*now.state) - camera(*then.state)).norm();
+  }
+
+  // Scale source "ground_plane": the floor as the robot knows it at this frame, from the state its
+  // controllers act on (the estimate; the truth for the oracle baseline): gravity's direction in
+  // the camera's optical frame and the camera's height above the floor (the world's z = 0), or
+  // the design height ground_plane/camera_height_m; and the camera's rotation since the previous
+  // frame in the same states (the estimate's attitude is its gyroscope's between corrections; both
+  // as known now, every correction since replayed). No estimate yet: none.
+  std::optional<navigate::GroundPlaneCue> ground_plane_cue(const TaskContext& context, sim::OpCounts& ops) {
+    std::optional<estimate::EstimatedState> now = true_state(context.body_state());
+    std::optional<estimate::EstimatedState> then = previous_true_state_;
+    previous_true_state_ = now;
+    if (!settings_->controllers_read_truth) {
+      const estimate::StateAt at_now = context.estimate_at(context.now());
+      ops += at_now.ops;
+      now = at_now.state;
+      then.reset();
+      if (!times_.empty()) {
+        const estimate::StateAt at_then = context.estimate_at(times_.back());
+        ops += at_then.ops;
+        then = at_then.state;
+      }
+    }
+    if (!now) return std::nullopt;
+    const auto world_from_optical = [&](const estimate::EstimatedState& s) {
+      return robots::world_from_camera(sim::Pose{s.position_m, s.world_from_body}, context.camera_mount()) *
+             Eigen::Isometry3d(render::body_from_optical());
+    };
+    const Eigen::Isometry3d current = world_from_optical(*now);
+    const Eigen::Vector3d down = -current.linear().row(2).transpose();
+    navigate::GroundPlaneCue cue{cv::Vec3d(down.x(), down.y(), down.z()),
+                                 settings_->camera_height_m.value_or(current.translation().z()), std::nullopt};
+    if (then) {
+      const Eigen::Matrix3d turn = world_from_optical(*then).linear().transpose() * current.linear();
+      cv::Matx33d r;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r(i, j) = turn(i, j);
+      cue.previous_from_current = r;
+    }
+    ops.macs_fp32 += kGroundCueMacs;
+    ops.elementwise_ops += kGroundCueElementwiseOps;
+    return cue;
   }
 
   // VO's pose (the camera's optical frame in the first frame's) as the body's pose in the world:
@@ -186,6 +252,10 @@ class VisualOdometryTask : public Task {
   std::optional<navigate::InertialState> inertial_;
   Eigen::Vector3d inertial_camera_position_ = Eigen::Vector3d::Zero();  // at the previous frame
   std::uint64_t inertial_samples_charged_ = 0;
+  std::optional<estimate::EstimatedState> previous_true_state_;  // "ground_plane" for the oracle baseline
+  // Scale source "ground_plane": frames fitted, of them those that found the floor, and the
+  // floor points summed over the fits.
+  std::int64_t ground_fits_ = 0, ground_fits_with_floor_ = 0, ground_floor_points_ = 0;
 };
 
 void read_visual_odometry_task(ObjectReader& task, TaskReadContext& c, TaskConfig& config) {
@@ -195,12 +265,17 @@ void read_visual_odometry_task(ObjectReader& task, TaskReadContext& c, TaskConfi
 // Scale source "estimate" reads the state the robot's mission gives its controllers.
 void link_visual_odometry(TaskConfig& task, const RobotConfig& robot, const std::string& path, Problems& problems) {
   VisualOdometryConfig& vo = *task.visual_odometry;
-  if (vo.scale_source != ScaleSource::estimate) return;
+  if (vo.scale_source != ScaleSource::estimate && vo.scale_source != ScaleSource::ground_plane) return;
+  const std::string source = std::string("\"") + to_string(vo.scale_source) + "\"";
   const auto mission = std::find_if(robot.tasks.begin(), robot.tasks.end(), [](const TaskConfig& t) { return t.kind == "mission"; });
   if (mission == robot.tasks.end()) {
-    problems.add(path + "/scale_source", "\"estimate\" needs the robot's state estimate, which its mission task keeps, and this robot has none (use \"truth\" or \"imu\")");
+    problems.add(path + "/scale_source", source + " needs the robot's state estimate, which its mission task keeps, and this robot has none (use \"truth\" or \"imu\")");
     return;
   }
+  const bool ground_robot = robot.kind == "rig" || robot.kind == "walker";
+  if (vo.scale_source == ScaleSource::ground_plane && !ground_robot && !robot.altimeter && !vo.camera_height_m)
+    problems.add(path + "/scale_source", source + " needs the camera's height above the floor: a " + robot.kind +
+                                             " has it from an altimeter (/robots/*/altimeter) or from ground_plane/camera_height_m");
   if (const auto* m = std::any_cast<MissionConfig>(&mission->settings)) vo.controllers_read_truth = m->state_source == StateSource::truth;
 }
 

@@ -8,6 +8,7 @@ mite_add_test(navigate_tests
     detector_test.cpp
     slipd_test.cpp
     relative_pose_test.cpp
+    ground_plane_test.cpp
     visual_odometry_test.cpp
     pyramidal_lk_test.cpp
     trajectory_metrics_test.cpp

@@ -112,6 +112,18 @@ PinholeIntrinsics test_camera(cv::Size size) {
   return {f, f, (size.width - 1) / 2.0, (size.height - 1) / 2.0};
 }
 
+VoParams test_vo_params(cv::Size size) {
+  VoParams params;
+  params.camera = test_camera(size);
+  params.detector.kind = DetectorKind::fast_dt;
+  params.detector.dynamic_threshold.initial_threshold = 20.0;
+  params.detector.dynamic_threshold.count_lo = 120;
+  params.detector.dynamic_threshold.count_hi = 300;
+  params.klt.window = 15;
+  params.min_tracked = 60;
+  return params;
+}
+
 Pose pose_from_yaw(double yaw, const Eigen::Vector3d& position) {
   Pose pose = Pose::Identity();
   pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();

@@ -10,6 +10,7 @@
 
 #include "autonomy/navigate/pinhole_camera.hpp"
 #include "autonomy/navigate/trajectory.hpp"
+#include "autonomy/navigate/visual_odometry.hpp"
 #include "sim/random.hpp"
 
 namespace mite::navigate::testing {
@@ -47,6 +48,10 @@ class SyntheticRoom {
 
 // The camera intrinsics used by the tests: 128 x 128, 90-ish degree field of view.
 PinholeIntrinsics test_camera(cv::Size size = {128, 128});
+
+// The VO settings the ray-cast tests run: FAST with Dynamic Thresholding sized for 128 x 128
+// (120-300 keypoints from threshold 20), a 15 x 15 LK window, re-detection below 60 tracks.
+VoParams test_vo_params(cv::Size size = {128, 128});
 
 // A pose from yaw (about the camera's y axis, radians) and position.
 Pose pose_from_yaw(double yaw, const Eigen::Vector3d& position);

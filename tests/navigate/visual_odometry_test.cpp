@@ -21,17 +21,7 @@ using testing::SyntheticRoom;
 
 const cv::Size kSize(128, 128);
 
-VoParams test_params() {
-  VoParams params;
-  params.camera = testing::test_camera(kSize);
-  params.detector.kind = DetectorKind::fast_dt;
-  params.detector.dynamic_threshold.initial_threshold = 20.0;
-  params.detector.dynamic_threshold.count_lo = 120;
-  params.detector.dynamic_threshold.count_hi = 300;
-  params.klt.window = 15;
-  params.min_tracked = 60;
-  return params;
-}
+VoParams test_params() { return testing::test_vo_params(kSize); }
 
 double angle_deg(const Eigen::Matrix3d& rotation) {
   return Eigen::AngleAxisd(rotation).angle() * 180.0 / std::numbers::pi;

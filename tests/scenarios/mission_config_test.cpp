@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -41,5 +42,40 @@ TEST(MissionConfig, EveryBadMissionKeyIsRefusedWithItsPathAndWritesNothing) {
     EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.err;
     EXPECT_NE(r.err.find(expected), std::string::npos) << set << ": expected\n  " << expected << "\ngot\n" << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << set << ": output directory was created";
+  }
+}
+
+// The ground-plane scale's keys, each bad value refused with its path (several --set at once:
+// the keys need scale_source "ground_plane").
+TEST(MissionConfig, EveryBadGroundPlaneKeyIsRefusedWithItsPathAndWritesNothing) {
+  const std::string explore = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/explore.json";
+  const std::string quadrotor = std::string(MITE_SOURCE_DIR) + "/scenarios/examples/explore_quadrotor_mission.json";
+  const std::string vo = "/robots/0/tasks/0";
+  const std::string ground = vo + "/scale_source=\"ground_plane\"";
+  struct Case {
+    std::string scenario;
+    std::vector<std::string> sets;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {explore, {vo + "/ground_plane={\"band\": 0.1}"}, vo + "/ground_plane: only with scale_source \"ground_plane\" (it is \"truth\")"},
+      {explore, {ground, vo + "/ground_plane/band=0"}, vo + "/ground_plane/band: expected a number in (0, 1]"},
+      {explore, {ground, vo + "/ground_plane/min_depression_deg=90"}, vo + "/ground_plane/min_depression_deg: expected a number in (0, 90)"},
+      {explore, {ground, vo + "/ground_plane/min_points=0"}, vo + "/ground_plane/min_points: expected an integer in [1, 100000]"},
+      {explore, {ground, vo + "/ground_plane/smoothing=1"}, vo + "/ground_plane/smoothing: expected a number in [0, 1)"},
+      {explore, {ground, vo + "/ground_plane/min_parallax_px=-1"}, vo + "/ground_plane/min_parallax_px: expected a number in [0, 1000]"},
+      {explore, {ground, vo + "/ground_plane/camera_height_m=0"}, vo + "/ground_plane/camera_height_m: expected a number in (0, 10]"},
+      {explore, {ground, vo + "/ground_plane/height_m=0.06"}, vo + "/ground_plane/height_m: unknown key"},
+      {quadrotor, {ground, "/robots/0/altimeter/enabled=false"},
+       vo + "/scale_source: \"ground_plane\" needs the camera's height above the floor: a quadrotor has it from an altimeter"},
+  };
+  for (const Case& c : cases) {
+    const std::string out = mite::testing::make_temp_dir("mission_config") + "/out";
+    std::vector<std::string> argv = {MITE_BINARY, "run", c.scenario, "--out", out};
+    for (const std::string& s : c.sets) argv.insert(argv.end(), {"--set", s});
+    const auto r = run_process(argv);
+    EXPECT_EQ(r.exit_code, 2) << c.sets.back() << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.sets.back() << ": expected\n  " << c.expected << "\ngot\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.sets.back() << ": output directory was created";
   }
 }

@@ -191,6 +191,38 @@ TEST(MissionRun, TheShippedSearchFindsBothTargetsAfterSeeingThem) {
   }
 }
 
+// VO scaled by the floor at the camera's known height (scale_source "ground_plane"): the closed
+// loop has no oracle input left, and the search succeeds on its estimate (seed 4; 7 of seeds
+// 1-10, docs/RESULTS.md "VO's scale from the floor").
+TEST(MissionRun, ScaledByTheFloorTheSearchSucceedsOnItsEstimate) {
+  const std::string vo = "/robots/0/tasks/0";
+  const MissionRunResult r = run_explore({"/seed=4", "/duration_s=60", vo + "/scale_source=\"ground_plane\""});
+  ASSERT_FALSE(r.mission.is_null());
+  EXPECT_EQ(r.mission["state_source"], "estimate");
+  EXPECT_TRUE(r.mission["success"].get<bool>()) << r.mission["finds"].dump();
+  EXPECT_EQ(r.mission["end"], "home");
+  EXPECT_EQ(r.mission["false_finds"], 0);
+  EXPECT_LT(r.mission["final_localisation_error_m"].get<double>(), 0.3);
+  const json& nav = r.report["robots"][0]["navigation"][0];
+  EXPECT_EQ(nav["scale_source"], "ground_plane");
+  EXPECT_GE(nav["ground_plane"]["fits_with_floor"].get<double>(), 0.8 * nav["ground_plane"]["fits"].get<double>());
+}
+
+// The camera's height is really what scales the motion: believing it 1.5 times higher than it is
+// (0.09 m for the rig's 0.06 m) makes the robot think it went about 1.5 times as far.
+TEST(MissionRun, AFloorScaleFromAWrongCameraHeightMisjudgesTheDistance) {
+  const std::string vo = "/robots/0/tasks/0";
+  const auto ratio = [&](const std::string& height) {
+    std::vector<std::string> sets = {"/seed=4", "/duration_s=10", vo + "/scale_source=\"ground_plane\""};
+    if (!height.empty()) sets.push_back(vo + "/ground_plane/camera_height_m=" + height);
+    const MissionRunResult r = run_explore(sets);
+    return r.mission.is_null() ? 0.0 : r.mission["estimated_distance_m"].get<double>() / r.mission["distance_m"].get<double>();
+  };
+  const double right = ratio(""), wrong = ratio("0.09");
+  EXPECT_NEAR(right, 1.0, 0.1);
+  EXPECT_NEAR(wrong, 1.5, 0.15);
+}
+
 // A sweep of missions (placement x seed) gives the same results at -j 1 and -j 2.
 TEST(MissionRun, ASweepOfMissionsIsTheSameAtOneAndTwoJobs) {
   const std::string dir = mite::testing::make_temp_dir("mission_sweep");

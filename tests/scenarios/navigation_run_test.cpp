@@ -162,6 +162,8 @@ TEST(NavigationRun, BadVisualOdometryInputIsRefusedWithItsPath) {
       {"/robots/0/tasks/0/dynamic_threshold={\"up_rate\": 0.5}", "/robots/0/tasks/0/dynamic_threshold/up_rate: expected a number in (1, 10]"},
       {"/robots/0/camera/enabled=false", "/robots/0/tasks/0/kind: visual_odometry needs a camera"},
       {"/robots/0/tasks/0/klt={\"max_error\": -1}", "/robots/0/tasks/0/klt/max_error: expected a number in [0, 255]"},
+      {"/robots/0/tasks/0/scale_source=\"ground_plane\"",
+       "/robots/0/tasks/0/scale_source: \"ground_plane\" needs the robot's state estimate, which its mission task keeps"},
   };
   for (const auto& [set, expected] : cases) {
     std::vector<std::string> argv = {MITE_BINARY, "validate", kExample, "--set", set};
